@@ -20,5 +20,7 @@ function(biotill_add_test name)
   target_compile_definitions(${name} PRIVATE
     BIOTILL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BIOTILL_BINARY="${PROJECT_BINARY_DIR}/biotill")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # Passive OpenMP waiting: ctest runs tests side by side on 2 cores, and
+  # spinning threads of an oversubscribed team slow a step 10-20x.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()

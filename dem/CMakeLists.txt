@@ -10,5 +10,8 @@ biotill_add_library(dem
     src/walls.cpp
     src/mesh_wall.cpp
     src/integrator.cpp
+    src/clump.cpp
+    src/clump_bodies.cpp
     src/simulation.cpp
-  DEPS biotill_common OpenMP::OpenMP_CXX)
+    src/simulation_bonds.cpp
+  DEPS biotill_common Eigen3::Eigen OpenMP::OpenMP_CXX)

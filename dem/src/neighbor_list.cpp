@@ -106,6 +106,7 @@ void NeighborList::build(const Particles& p, double extra, int threads) {
     const int ix = c % g.nx, iy = (c / g.nx) % g.ny, iz = c / (g.nx * g.ny);
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
+    const int bi = p.body[i];
     for (int dz = -1; dz <= 1; ++dz) {
       const int z = iz + dz;
       if (z < 0 || z >= g.nz) continue;
@@ -119,6 +120,7 @@ void NeighborList::build(const Particles& p, double extra, int threads) {
           for (int k = cell_start[cc]; k < cell_start[cc + 1]; ++k) {
             const int jj = cell_list[k];
             if (jj <= i) continue;
+            if (bi >= 0 && p.body[jj] == bi) continue;  // members of one rigid clump never touch
             const double cut = ri + p.radius[jj] + extra;
             if (norm2(xi - p.x[jj]) < cut * cut) fn(jj);
           }

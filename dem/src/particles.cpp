@@ -18,6 +18,7 @@ void Particles::add(std::int64_t pid, Vec3 pos, Vec3 vel, Vec3 omega, double r, 
   inv_inertia.push_back(1.0 / (0.4 * m * r * r));
   type.push_back(mat);
   id.push_back(pid);
+  body.push_back(-1);
 }
 
 namespace {
@@ -41,10 +42,11 @@ void Particles::permute(const std::vector<int>& order) {
   apply(inv_inertia, order);
   apply(type, order);
   apply(id, order);
+  apply(body, order);
 }
 
 std::size_t Particles::bytes_per_particle() const {
-  return 5 * sizeof(Vec3) + 4 * sizeof(double) + sizeof(int) + sizeof(std::int64_t);
+  return 5 * sizeof(Vec3) + 4 * sizeof(double) + 2 * sizeof(int) + sizeof(std::int64_t);
 }
 
 }  // namespace biotill::dem

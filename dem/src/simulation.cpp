@@ -42,6 +42,39 @@ std::int64_t Simulation::add_sphere(Vec3 x, double radius, int material, Vec3 v,
   return id;
 }
 
+int Simulation::add_clump_template(const ClumpTemplate& t) {
+  if (t.material < 0 || t.material >= table_.num_types())
+    throw InputError("clump template '" + t.name + "': material index " + std::to_string(t.material) +
+                     " out of range");
+  clump_props_.push_back(clump_properties(t, table_.material(t.material).density));
+  clump_material_.push_back(t.material);
+  return int(clump_props_.size()) - 1;
+}
+
+int Simulation::add_clump(int tmpl, Vec3 com, Quat q, Vec3 v, Vec3 w) {
+  if (tmpl < 0 || tmpl >= int(clump_props_.size()))
+    throw InputError("clump template index " + std::to_string(tmpl) + " out of range");
+  const ClumpProperties& cp = clump_props_[tmpl];
+  const Quat qn = normalized(q);
+  const int b = int(bodies_.size());
+  std::vector<std::int64_t> ids;
+  for (std::size_t k = 0; k < cp.offsets.size(); ++k) {
+    const Vec3 r = rotate(qn, cp.offsets[k]);
+    const std::int64_t id = add_sphere(com + r, cp.radii[k], clump_material_[tmpl], v + cross(w, r), w);
+    const int i = index_of_id_[id];
+    // Members carry the body mass for the contact laws' effective mass (as
+    // LIGGGHTS multisphere does) and are moved only through the body.
+    p_.mass[i] = cp.mass;
+    p_.inv_mass[i] = 0;
+    p_.inv_inertia[i] = 0;
+    p_.body[i] = b;
+    ids.push_back(id);
+  }
+  bodies_.add(cp, tmpl, com, qn, v, w, ids);
+  bodies_.refresh_indices(index_of_id_);
+  return b;
+}
+
 int Simulation::add_plane(PlaneWall w) {
   if (w.material < 0 || w.material >= table_.num_types())
     throw InputError("plane wall material index " + std::to_string(w.material) + " out of range");
@@ -96,10 +129,12 @@ void Simulation::rebuild() {
     slots_.swap(s);
     slot_count_.swap(c);
     for (int k = 0; k < n; ++k) index_of_id_[p_.id[k]] = k;
+    bodies_.refresh_indices(index_of_id_);
   }
   nl_.build(p_, skin_ + gap_, cfg_.threads);
   nl_.restore_history(p_, saved);
   pair_force_.resize(nl_.num_pairs());
+  index_bonds();
   x_ref_ = p_.x;
   for (auto& m : meshes_) m.mark_reference();
 
@@ -251,6 +286,7 @@ void Simulation::pair_pass() {
   const int* J = nl_.j.data();
   ContactHistory* H = nl_.hist.data();
   PairForce* PF = pair_force_.data();
+  const char* BE = bonded_entry_.empty() ? nullptr : bonded_entry_.data();
 #pragma omp parallel for schedule(dynamic, 256) num_threads(cfg_.threads)
   for (int i = 0; i < n; ++i) {
     const Vec3 xi = X[i], vi = Vv[i], wi = W[i];
@@ -265,7 +301,7 @@ void Simulation::pair_pass() {
       ContactHistory& h = H[k];
       PairForce& pf = PF[k];
       const double reach = rsum + gap;
-      if (r2 >= reach * reach || r2 == 0.0) {
+      if (r2 >= reach * reach || r2 == 0.0 || (BE && BE[k])) {
         pf = PairForce{};
         if (nonzero(h)) h = ContactHistory{};  // §1.5 item 7: reset on separation
         continue;
@@ -318,6 +354,7 @@ void Simulation::dispatch_pair_pass() {
 void Simulation::compute_forces(bool final_kick) {
   const int n = int(p_.size());
   if (wall_torque_.size() != slots_.size()) wall_torque_.resize(slots_.size());
+  if (!bonds_.empty()) bond_pass();
   dispatch_pair_pass();
 
   if (!cand_.empty()) {
@@ -354,7 +391,8 @@ void Simulation::compute_forces(bool final_kick) {
   const double h = 0.5 * cfg_.dt;
 #pragma omp parallel for schedule(static) num_threads(cfg_.threads)
   for (int i = 0; i < n; ++i) {
-    Vec3 f = p_.mass[i] * g, t{};
+    // Clump members: gravity acts on the body (at its centre of mass).
+    Vec3 f = p_.body[i] < 0 ? p_.mass[i] * g : Vec3{}, t{};
     for (int k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
       f += pair_force_[k].f;
       t += pair_force_[k].ti;
@@ -364,6 +402,17 @@ void Simulation::compute_forces(bool final_kick) {
       f -= pf.f;
       t += pf.tj;
     }
+    if (!bonds_.empty())
+      for (int q = bond_off_[i]; q < bond_off_[i + 1]; ++q) {
+        const BondOutput& bo = bond_force_[bond_ref_[q] >> 1];
+        if (bond_ref_[q] & 1) {
+          f -= bo.f;
+          t += bo.tj;
+        } else {
+          f += bo.f;
+          t += bo.ti;
+        }
+      }
     const int ns = slot_count_[i];
     for (int q = 0; q < ns; ++q) {
       f += slot_force_[std::size_t(i) * kWallSlots + q].f;
@@ -374,6 +423,14 @@ void Simulation::compute_forces(bool final_kick) {
     if (final_kick) {
       p_.v[i] += (h * p_.inv_mass[i]) * f;
       p_.w[i] += (h * p_.inv_inertia[i]) * t;
+    }
+  }
+
+  if (bodies_.size() > 0) {
+    bodies_.gather(p_, g, cfg_.threads);
+    if (final_kick) {
+      bodies_.kick(cfg_.dt, cfg_.threads);
+      bodies_.sync_members(p_, cfg_.threads);
     }
   }
 
@@ -423,7 +480,11 @@ void Simulation::move_walls() {
 
 void Simulation::step() {
   ensure_forces();
-  const double dmax = kick_drift(p_, x_ref_, cfg_.dt, cfg_.threads);
+  double dmax = kick_drift(p_, x_ref_, cfg_.dt, cfg_.threads);
+  if (bodies_.size() > 0) {
+    bodies_.kick(cfg_.dt, cfg_.threads);
+    dmax = std::max(dmax, bodies_.drift(p_, x_ref_, cfg_.dt, cfg_.threads));
+  }
   move_walls();
   double dmesh = 0;
   for (const auto& m : meshes_) dmesh = std::max(dmesh, m.max_displacement());
@@ -445,14 +506,16 @@ void Simulation::run(long n) {
 double Simulation::kinetic_energy() const {
   double e = 0;
   for (std::size_t i = 0; i < p_.size(); ++i)
-    e += 0.5 * p_.mass[i] * norm2(p_.v[i]) + 0.5 / p_.inv_inertia[i] * norm2(p_.w[i]);
-  return e;
+    if (p_.body[i] < 0) e += 0.5 * p_.mass[i] * norm2(p_.v[i]) + 0.5 / p_.inv_inertia[i] * norm2(p_.w[i]);
+  return e + bodies_.kinetic_energy();
 }
 
 double Simulation::potential_energy() const {
   double e = 0;
   const int n = int(p_.size());
-  for (int i = 0; i < n; ++i) e -= p_.mass[i] * dot(cfg_.gravity, p_.x[i]);
+  for (int i = 0; i < n; ++i)
+    if (p_.body[i] < 0) e -= p_.mass[i] * dot(cfg_.gravity, p_.x[i]);
+  for (std::size_t b = 0; b < bodies_.size(); ++b) e -= bodies_.mass[b] * dot(cfg_.gravity, bodies_.x[b]);
   if (nl_.offset.size() != p_.size() + 1) return e;
   for (int i = 0; i < n; ++i) {
     for (int k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
@@ -485,7 +548,7 @@ std::size_t Simulation::memory_bytes() const {
   return p_.size() * p_.bytes_per_particle() + nl_.bytes() + pair_force_.size() * sizeof(PairForce) +
          x_ref_.size() * sizeof(Vec3) + slots_.size() * (sizeof(WallSlot) + sizeof(SlotForce)) +
          wall_torque_.size() * sizeof(Vec3) + slot_count_.size() * sizeof(int) +
-         index_of_id_.size() * sizeof(int) + cand_.size() * sizeof(std::int64_t);
+         index_of_id_.size() * sizeof(int) + cand_.size() * sizeof(std::int64_t) + bodies_.bytes();
 }
 
 }  // namespace biotill::dem

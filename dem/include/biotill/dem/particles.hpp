@@ -17,6 +17,7 @@ class Particles {
   std::vector<double> radius, mass, inv_mass, inv_inertia;  ///< m, kg, 1/kg, 1/(kg m^2)
   std::vector<int> type;            ///< material index
   std::vector<std::int64_t> id;     ///< stable id (index changes on reordering)
+  std::vector<int> body;            ///< clump body index, -1 for a free sphere
 
   std::size_t size() const { return x.size(); }
   /// Solid sphere: m = rho 4/3 pi r^3, I = 2/5 m r^2.

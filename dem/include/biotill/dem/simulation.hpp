@@ -7,6 +7,8 @@
 #include <functional>
 #include <vector>
 
+#include "biotill/dem/clump_bodies.hpp"
+#include "biotill/dem/contact/parallel_bond.hpp"
 #include "biotill/dem/contact_table.hpp"
 #include "biotill/dem/mesh_wall.hpp"
 #include "biotill/dem/neighbor_list.hpp"
@@ -24,6 +26,14 @@ struct SimulationConfig {
 };
 
 /// One wall contact of one particle; kept across steps with its history.
+/// A parallel bond between particles a and b (ids), see contact/parallel_bond.hpp.
+struct Bond {
+  std::int64_t a = -1, b = -1;
+  int type = 0;
+  BondState state;
+  int entry = -1;  ///< neighbour-list entry of the pair (-1: not listed), set at rebuild
+};
+
 struct WallSlot {
   std::int64_t key = -1;  ///< plane k: k; mesh m triangle t: ((m+1) << 32) | t
   ContactHistory h;
@@ -38,6 +48,25 @@ class Simulation {
   /// Adds a solid sphere; returns its id (0, 1, 2, ...). Throws InputError on
   /// a bad radius or material index.
   std::int64_t add_sphere(Vec3 x, double radius, int material, Vec3 v = {}, Vec3 w = {});
+  /// Registers a multi-sphere template (mass properties from the template
+  /// material's density); returns its index. Throws InputError on a bad template.
+  int add_clump_template(const ClumpTemplate& t);
+  /// Adds a rigid clump of template 'tmpl' with its centre of mass at 'com',
+  /// orientation q (principal frame -> world), velocity v and angular velocity
+  /// w; returns the body index. Its member spheres get consecutive particle ids.
+  int add_clump(int tmpl, Vec3 com, Quat q = {}, Vec3 v = {}, Vec3 w = {});
+  /// Registers bond parameters; returns the bond type index. Throws InputError
+  /// on a non-positive stiffness, strength or radius multiplier.
+  int add_bond_type(const BondParams& b);
+  /// Bonds every pair of particles (not of one clump) whose surfaces are
+  /// closer than 'gap' (m) now, optionally only between materials ma and mb
+  /// (-1: any), skipping pairs already bonded (EDEM: bonds form at a bond
+  /// formation time between touching particles). Returns the number created.
+  std::size_t bond_touching(int type, double gap, int ma = -1, int mb = -1);
+  /// Bonds particles with ids a and b.
+  void add_bond(std::int64_t a, std::int64_t b, int type);
+  const std::vector<Bond>& bonds() const { return bonds_; }
+  std::size_t num_broken_bonds() const;
   int add_plane(PlaneWall w);
   void add_box(Vec3 lo, Vec3 hi, int material);
   int add_mesh(MeshWall m);
@@ -60,6 +89,12 @@ class Simulation {
   Particles& particles_mutable() { forces_valid_ = false; return p_; }
   /// Current index of a particle id (indices change when reordering).
   int index_of(std::int64_t id) const { return index_of_id_.at(id); }
+
+  const ClumpBodies& clumps() const { return bodies_; }
+  /// Mutable body state for initial conditions; marks the forces as stale.
+  ClumpBodies& clumps_mutable() { forces_valid_ = false; return bodies_; }
+  const ClumpProperties& clump_template(int k) const { return clump_props_.at(k); }
+  std::size_t num_clump_templates() const { return clump_props_.size(); }
 
   const ContactTable& table() const { return table_; }
   std::size_t num_planes() const { return planes_.size(); }
@@ -89,11 +124,21 @@ class Simulation {
   template <int kN, int kT, int kC, int kR>
   void pair_pass();
   void move_walls();
+  void index_bonds();
+  void bond_pass();
   void wall_contacts(int i, WallSlot* slots_new, int& nnew);
 
   ContactTable table_;
   SimulationConfig cfg_;
   Particles p_;
+  ClumpBodies bodies_;
+  std::vector<ClumpProperties> clump_props_;
+  std::vector<int> clump_material_;
+  std::vector<BondParams> bond_types_;
+  std::vector<Bond> bonds_;
+  std::vector<BondOutput> bond_force_;
+  std::vector<int> bond_off_, bond_ref_;  // per particle: 2*bond + side (0: a, 1: b), ascending
+  std::vector<char> bonded_entry_;        // per neighbour entry: an intact bond replaces the contact
   std::vector<PlaneWall> planes_;
   std::vector<MeshWall> meshes_;
   NeighborList nl_;
