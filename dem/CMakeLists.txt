@@ -9,6 +9,7 @@ biotill_add_library(dem
     src/neighbor_list.cpp
     src/walls.cpp
     src/mesh_wall.cpp
+    src/triangle_bins.cpp
     src/integrator.cpp
     src/simulation.cpp
   DEPS biotill_common OpenMP::OpenMP_CXX)

@@ -108,32 +108,38 @@ void Simulation::rebuild() {
   cand_.clear();
   plane_ref_.resize(planes_.size());
   for (std::size_t k = 0; k < planes_.size(); ++k) plane_ref_[k] = planes_[k].point;
+  if (!meshes_.empty()) tri_bins_.build(meshes_, 2 * (rmax + skin_ + gap_));
   if (!meshes_.empty() || !planes_.empty()) {
     std::vector<int> count(n, 0);
-    auto visit = [&](int i, auto&& fn) {
+    // Order: planes, then mesh m, triangle t ascending (binned = brute force).
+    auto visit = [&](int i, std::vector<int>& near, auto&& fn) {
       const double cut = p_.radius[i] + skin_ + gap_;
       for (int k = 0; k < int(planes_.size()); ++k) {
         const double d = dot(p_.x[i] - planes_[k].point, planes_[k].normal);
         if (d < cut && d > -cut) fn(std::int64_t(k));
       }
-      for (int m = 0; m < int(meshes_.size()); ++m) {
-        const auto& mw = meshes_[m];
-        const auto& V = mw.vertices();
-        for (int t = 0; t < int(mw.num_triangles()); ++t) {
-          const auto& tr = mw.triangle(t);
-          const TriHit h = closest_on_triangle(p_.x[i], V[tr[0]], V[tr[1]], V[tr[2]], 0.0);
-          if (h.dist2 < cut * cut) fn(mesh_key(m, t));
-        }
-      }
+      if (meshes_.empty()) return;
+      if (cfg_.brute_force_mesh_search)
+        brute_force_near(meshes_, p_.x[i], cut, near);
+      else
+        tri_bins_.query(p_.x[i], cut, near);
+      for (int g : near) fn(mesh_key(tri_bins_.mesh_of(g), tri_bins_.local_of(g)));
     };
-#pragma omp parallel for schedule(dynamic, 64) num_threads(cfg_.threads)
-    for (int i = 0; i < n; ++i) visit(i, [&](std::int64_t) { ++count[i]; });
-    for (int i = 0; i < n; ++i) cand_off_[i + 1] = cand_off_[i] + count[i];
-    cand_.resize(cand_off_[n]);
-#pragma omp parallel for schedule(dynamic, 64) num_threads(cfg_.threads)
-    for (int i = 0; i < n; ++i) {
-      int pos = cand_off_[i];
-      visit(i, [&](std::int64_t key) { cand_[pos++] = key; });
+#pragma omp parallel num_threads(cfg_.threads)
+    {
+      std::vector<int> near;
+#pragma omp for schedule(dynamic, 64)
+      for (int i = 0; i < n; ++i) visit(i, near, [&](std::int64_t) { ++count[i]; });
+#pragma omp single
+      {
+        for (int i = 0; i < n; ++i) cand_off_[i + 1] = cand_off_[i] + count[i];
+        cand_.resize(cand_off_[n]);
+      }
+#pragma omp for schedule(dynamic, 64)
+      for (int i = 0; i < n; ++i) {
+        int pos = cand_off_[i];
+        visit(i, near, [&](std::int64_t key) { cand_[pos++] = key; });
+      }
     }
   }
   ++rebuilds_;

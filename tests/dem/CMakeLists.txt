@@ -7,5 +7,6 @@ biotill_add_test(test_dem
     test_energy.cpp
     test_incline.cpp
     test_mesh.cpp
+    test_mesh_bins.cpp
     test_determinism.cpp
   DEPS biotill_dem)

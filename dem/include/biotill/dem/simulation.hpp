@@ -11,6 +11,7 @@
 #include "biotill/dem/mesh_wall.hpp"
 #include "biotill/dem/neighbor_list.hpp"
 #include "biotill/dem/particles.hpp"
+#include "biotill/dem/triangle_bins.hpp"
 #include "biotill/dem/walls.hpp"
 
 namespace biotill::dem {
@@ -21,6 +22,7 @@ struct SimulationConfig {
   double skin = 0.0;            ///< m Verlet skin; 0 = 0.1 * smallest diameter at first build
   int threads = 1;              ///< OpenMP threads of every loop
   int reorder_every = 10;       ///< Morton reordering every this many rebuilds (0 = never)
+  bool brute_force_mesh_search = false;  ///< test only: every triangle per particle, not the bins
 };
 
 /// One wall contact of one particle; kept across steps with its history.
@@ -115,6 +117,7 @@ class Simulation {
   // Mesh candidates per particle (CSR of keys), built at rebuild.
   std::vector<int> cand_off_;
   std::vector<std::int64_t> cand_;
+  TriangleBins tri_bins_;  // rebuilt at every rebuild from the current vertices
   std::vector<Vec3> plane_force_;
   std::vector<Vec3> plane_ref_;  // plane points at the last rebuild
   std::vector<std::function<void(const Simulation&)>> observers_;

@@ -1,0 +1,114 @@
+// Triangle binning (triangle_bins.hpp): the binned candidate search returns
+// exactly the brute-force candidates, so a rotating mesh sweeping through a
+// bed gives bitwise identical particle states either way, on 1 and 2 threads.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "biotill/dem/triangle_bins.hpp"
+#include "helpers.hpp"
+
+using namespace dem_test;
+
+namespace {
+/// Vertical plate y = y0, x in [x0, x1], z in [z0, z1], n x n squares.
+MeshWall vertical_plate(double x0, double x1, double z0, double z1, double y0, int n) {
+  std::vector<Vec3> v;
+  std::vector<std::array<int, 3>> t;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) v.push_back({x0 + (x1 - x0) * i / n, y0, z0 + (z1 - z0) * j / n});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      t.push_back({a, b, d});
+      t.push_back({a, d, c});
+    }
+  return MeshWall(v, t, 0);
+}
+
+std::vector<double> run_sweep(bool brute, int threads, double* mesh_force) {
+  ContactModelSpec s;
+  s.restitution = 0.3;
+  s.friction = 0.5;
+  s.cohesion = CohesionModel::sjkr;
+  s.cohesion_energy_density = 2e4;
+  SimulationConfig c;
+  c.dt = 4e-6;
+  c.threads = threads;
+  c.reorder_every = 2;
+  c.brute_force_mesh_search = brute;
+  Simulation sim(table(s), c);
+  sim.add_box({0, 0, 0}, {0.06, 0.06, 0.2}, 0);
+  // A 128-triangle plate standing in the bed, spinning about a horizontal axis.
+  MeshWall plate = vertical_plate(0.008, 0.052, 0.004, 0.036, 0.03, 8);
+  plate.set_rotation({0.03, 0.03, 0.02}, {1, 0, 0}, [](double) { return 40.0; });
+  sim.add_mesh(std::move(plate));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 10; ++i) {
+        const double y = 0.004 + 0.0058 * j;
+        if (std::abs(y - 0.03) < 0.003) continue;  // not through the plate
+        sim.add_sphere({0.006 + 0.0052 * i, y, 0.003 + 0.0052 * k}, 2e-3 * (1 + 0.05 * u(rng)), 0,
+                       {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)});
+      }
+  sim.run(500);
+  EXPECT_GT(sim.num_rebuilds(), 2);
+  std::vector<double> out;
+  for (std::int64_t id = 0; id < std::int64_t(sim.particles().size()); ++id) {
+    const int i = sim.index_of(id);
+    for (Vec3 q : {sim.particles().x[i], sim.particles().v[i], sim.particles().w[i]}) {
+      out.push_back(q.x);
+      out.push_back(q.y);
+      out.push_back(q.z);
+    }
+  }
+  const Vec3 fm = sim.mesh(0).force(), tm = sim.mesh(0).torque_about_pivot();
+  for (double q : {fm.x, fm.y, fm.z, tm.x, tm.y, tm.z}) out.push_back(q);
+  *mesh_force = norm(fm);
+  return out;
+}
+}  // namespace
+
+TEST(DemMeshBins, QueryEqualsBruteForce) {
+  // Two meshes, one with a huge triangle (many cells), random points near
+  // and far: same ids in the same order.
+  std::vector<MeshWall> meshes;
+  meshes.push_back(vertical_plate(-0.05, 0.05, -0.02, 0.03, 0.001, 12));
+  meshes.push_back(MeshWall({{-1, -1, -0.01}, {1, -1, -0.01}, {0, 1, 0.02}}, {{0, 1, 2}}, 0));
+  TriangleBins bins;
+  bins.build(meshes, 0.006);
+  EXPECT_EQ(bins.num_triangles(), 12u * 12 * 2 + 1);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.08, 0.08);
+  std::vector<int> a, b;
+  std::size_t found = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec3 x{u(rng), 0.05 * u(rng), u(rng)};
+    const double cut = 0.003 + 0.01 * std::abs(u(rng));
+    bins.query(x, cut, a);
+    brute_force_near(meshes, x, cut, b);
+    ASSERT_EQ(a, b) << "point " << k;
+    found += a.size();
+  }
+  EXPECT_GT(found, 3000u) << found;  // the test exercised real candidates
+  bins.query({10, 10, 10}, 0.01, a);  // far outside the grid
+  EXPECT_TRUE(a.empty());
+  EXPECT_EQ(bins.mesh_of(12 * 12 * 2), 1);
+  EXPECT_EQ(bins.local_of(12 * 12 * 2), 0);
+}
+
+TEST(DemMeshBins, RotatingMeshBitwiseSameAsBruteForceOneAndTwoThreads) {
+  double f[4];
+  const auto brute1 = run_sweep(true, 1, &f[0]);
+  const auto bins1 = run_sweep(false, 1, &f[1]);
+  const auto bins2 = run_sweep(false, 2, &f[2]);
+  const auto brute2 = run_sweep(true, 2, &f[3]);
+  ASSERT_EQ(brute1.size(), bins1.size());
+  EXPECT_EQ(std::memcmp(brute1.data(), bins1.data(), brute1.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(brute1.data(), bins2.data(), brute1.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(brute1.data(), brute2.data(), brute1.size() * sizeof(double)), 0);
+  EXPECT_GT(f[0], 0.0);  // the plate really hit particles
+}
