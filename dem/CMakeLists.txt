@@ -12,4 +12,8 @@ biotill_add_library(dem
     src/triangle_bins.cpp
     src/integrator.cpp
     src/simulation.cpp
+    src/simulation_mesh.cpp
+    src/mesh_loads.cpp
+    src/mesh_topology.cpp
+    src/archard.cpp
   DEPS biotill_common OpenMP::OpenMP_CXX)

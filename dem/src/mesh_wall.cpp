@@ -161,6 +161,22 @@ void MeshWall::advance(double t, double dt) {
     verts_[i] = pivot_ + rotate(verts0_[i] - pivot0_, axis_, theta_);
 }
 
+double MeshWall::max_vertex_speed(double t) const {
+  const double w = omega_fn_ ? omega_fn_(t) : 0.0;
+  const Vec3 v = vel_fn_ ? vel_fn_(t) : Vec3{};
+  double m = 0;
+  for (const Vec3& x : verts_) m = std::max(m, norm2(v + cross(w * axis_, x - pivot_)));
+  return std::sqrt(m);
+}
+
+void MeshWall::add_group(const std::string& name, std::vector<int> triangles) {
+  for (int t : triangles)
+    if (t < 0 || t >= int(tris_.size()))
+      throw InputError("mesh group '" + name + "': triangle " + std::to_string(t) + " out of range (mesh has " +
+                       std::to_string(tris_.size()) + ")");
+  loads_.add_group(name, std::move(triangles));
+}
+
 double MeshWall::max_displacement() const {
   double m = 0;
   for (std::size_t i = 0; i < verts_.size(); ++i) m = std::max(m, norm2(verts_[i] - verts_mark_[i]));

@@ -237,6 +237,11 @@ void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
       sf[nnew] = {res.f, res.ti};
       // Mesh torque about its pivot: the contact force -F acts at hit.point.
       wall_torque_[std::size_t(i) * kWallSlots + nnew] = cross(hit.point - mw.pivot(), -res.f);
+      if (mw.tracks_loads()) {  // Archard sliding speed, surface model as in the kernel (§1.4)
+        const double ci = ri - 0.5 * in.delta;
+        const Vec3 vt = in.vrel - dot(in.vrel, nrm) * nrm - cross(ci * in.wi, nrm);
+        slot_wear_[std::size_t(i) * kWallSlots + nnew] = std::abs(res.fn) * norm(vt);
+      }
       ++nnew;
     }
   }
@@ -324,6 +329,7 @@ void Simulation::dispatch_pair_pass() {
 void Simulation::compute_forces(bool final_kick) {
   const int n = int(p_.size());
   if (wall_torque_.size() != slots_.size()) wall_torque_.resize(slots_.size());
+  if (slot_wear_.size() != slots_.size()) slot_wear_.resize(slots_.size());
   dispatch_pair_pass();
 
   if (!cand_.empty()) {
@@ -413,6 +419,7 @@ void Simulation::compute_forces(bool final_kick) {
     for (int k = 0; k < np; ++k) plane_force_[k] = tot[k];
     for (int m = 0; m < nm; ++m) meshes_[m].set_result(tot[np + 2 * m], tot[np + 2 * m + 1]);
   }
+  if (nm > 0) mesh_loads_pass(final_kick);
 }
 
 void Simulation::ensure_forces() {

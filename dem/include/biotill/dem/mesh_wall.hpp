@@ -4,8 +4,10 @@
 // fix wall/gran mesh (contact-models.md §5). SI units (m, m/s, rad/s).
 #include <array>
 #include <functional>
+#include <string>
 #include <vector>
 
+#include "biotill/dem/mesh_loads.hpp"
 #include "biotill/dem/vec3.hpp"
 
 namespace biotill::dem {
@@ -65,6 +67,19 @@ class MeshWall {
   Vec3 axis() const { return axis_; }
   void set_result(Vec3 f, Vec3 t) { force_ = f; torque_ = t; }
 
+  /// Largest rigid-body speed of any vertex at the rates of time t, m/s.
+  double max_vertex_speed(double t) const;
+
+  /// Opt-in per-triangle loads and Archard wear (mesh_loads.hpp); the wear
+  /// constant alpha_s is in m^2/N = 1/Pa. Off by default (no cost).
+  void track_loads(double wear_constant = 0) { loads_.enable(verts0_, tris_, wear_constant); }
+  bool tracks_loads() const { return loads_.enabled(); }
+  const MeshLoads& loads() const { return loads_; }
+  MeshLoads& loads() { return loads_; }
+  /// Named triangle group (InputError on a bad index, empty list, duplicate name).
+  void add_group(const std::string& name, std::vector<int> triangles);
+  GroupLoads group_loads(const std::string& name) const { return loads_.group(name); }
+
  private:
   std::vector<Vec3> verts0_, verts_, verts_mark_;
   std::vector<std::array<int, 3>> tris_;
@@ -77,6 +92,7 @@ class MeshWall {
   std::function<double(double)> omega_fn_;
   std::function<Vec3(double)> vel_fn_;
   Vec3 force_, torque_;
+  MeshLoads loads_;
 };
 
 }  // namespace biotill::dem

@@ -72,6 +72,12 @@ class Simulation {
   MeshWall& mesh(int k) { return meshes_.at(k); }
   const MeshWall& mesh(int k) const { return meshes_.at(k); }
 
+  /// Largest distance any mesh vertex moves in one step at the rates of the
+  /// next step (speed x dt, >= the chord), m; 0 without moving meshes.
+  double max_mesh_travel_per_step() const;
+  /// Smallest particle radius, m (+infinity without particles).
+  double min_radius() const;
+
   /// Kinetic energy (translation + rotation), J.
   double kinetic_energy() const;
   /// Gravity potential -m g.x plus stored Hertz elastic energy of the pair
@@ -92,6 +98,7 @@ class Simulation {
   void pair_pass();
   void move_walls();
   void wall_contacts(int i, WallSlot* slots_new, int& nnew);
+  void mesh_loads_pass(bool integrate);  // simulation_mesh.cpp
 
   ContactTable table_;
   SimulationConfig cfg_;
@@ -113,6 +120,7 @@ class Simulation {
   };
   std::vector<SlotForce> slot_force_;
   std::vector<Vec3> wall_torque_;
+  std::vector<double> slot_wear_;  // per slot: |F_n| |v_t,rel| for meshes tracking loads
   std::vector<Vec3> wall_part_;  // per-block wall sums  // per slot: torque on a mesh about its pivot
   // Mesh candidates per particle (CSR of keys), built at rebuild.
   std::vector<int> cand_off_;
