@@ -8,5 +8,7 @@ biotill_add_test(test_dem
     test_incline.cpp
     test_mesh.cpp
     test_mesh_bins.cpp
+    test_mesh_loads.cpp
+    test_mesh_topology.cpp
     test_determinism.cpp
   DEPS biotill_dem)

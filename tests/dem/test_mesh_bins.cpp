@@ -43,6 +43,7 @@ std::vector<double> run_sweep(bool brute, int threads, double* mesh_force) {
   // A 128-triangle plate standing in the bed, spinning about a horizontal axis.
   MeshWall plate = vertical_plate(0.008, 0.052, 0.004, 0.036, 0.03, 8);
   plate.set_rotation({0.03, 0.03, 0.02}, {1, 0, 0}, [](double) { return 40.0; });
+  plate.track_loads(1e-12);  // loads and wear must be thread-count independent too
   sim.add_mesh(std::move(plate));
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -67,6 +68,14 @@ std::vector<double> run_sweep(bool brute, int threads, double* mesh_force) {
   }
   const Vec3 fm = sim.mesh(0).force(), tm = sim.mesh(0).torque_about_pivot();
   for (double q : {fm.x, fm.y, fm.z, tm.x, tm.y, tm.z}) out.push_back(q);
+  const MeshLoads& L = sim.mesh(0).loads();
+  double wear = 0;
+  for (int t = 0; t < int(L.size()); ++t) {
+    for (double q : {L.normal_force(t), L.shear_force(t), L.mean_normal_stress(t), L.wear_volume(t)})
+      out.push_back(q);
+    wear += L.wear_volume(t);
+  }
+  EXPECT_GT(wear, 0.0);
   *mesh_force = norm(fm);
   return out;
 }
