@@ -9,9 +9,14 @@ biotill_add_library(dem
     src/neighbor_list.cpp
     src/walls.cpp
     src/mesh_wall.cpp
+    src/triangle_bins.cpp
     src/integrator.cpp
     src/clump.cpp
     src/clump_bodies.cpp
     src/simulation.cpp
     src/simulation_bonds.cpp
+    src/simulation_mesh.cpp
+    src/mesh_loads.cpp
+    src/mesh_topology.cpp
+    src/archard.cpp
   DEPS biotill_common Eigen3::Eigen OpenMP::OpenMP_CXX)

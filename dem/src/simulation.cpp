@@ -143,32 +143,38 @@ void Simulation::rebuild() {
   cand_.clear();
   plane_ref_.resize(planes_.size());
   for (std::size_t k = 0; k < planes_.size(); ++k) plane_ref_[k] = planes_[k].point;
+  if (!meshes_.empty()) tri_bins_.build(meshes_, 2 * (rmax + skin_ + gap_));
   if (!meshes_.empty() || !planes_.empty()) {
     std::vector<int> count(n, 0);
-    auto visit = [&](int i, auto&& fn) {
+    // Order: planes, then mesh m, triangle t ascending (binned = brute force).
+    auto visit = [&](int i, std::vector<int>& near, auto&& fn) {
       const double cut = p_.radius[i] + skin_ + gap_;
       for (int k = 0; k < int(planes_.size()); ++k) {
         const double d = dot(p_.x[i] - planes_[k].point, planes_[k].normal);
         if (d < cut && d > -cut) fn(std::int64_t(k));
       }
-      for (int m = 0; m < int(meshes_.size()); ++m) {
-        const auto& mw = meshes_[m];
-        const auto& V = mw.vertices();
-        for (int t = 0; t < int(mw.num_triangles()); ++t) {
-          const auto& tr = mw.triangle(t);
-          const TriHit h = closest_on_triangle(p_.x[i], V[tr[0]], V[tr[1]], V[tr[2]], 0.0);
-          if (h.dist2 < cut * cut) fn(mesh_key(m, t));
-        }
-      }
+      if (meshes_.empty()) return;
+      if (cfg_.brute_force_mesh_search)
+        brute_force_near(meshes_, p_.x[i], cut, near);
+      else
+        tri_bins_.query(p_.x[i], cut, near);
+      for (int g : near) fn(mesh_key(tri_bins_.mesh_of(g), tri_bins_.local_of(g)));
     };
-#pragma omp parallel for schedule(dynamic, 64) num_threads(cfg_.threads)
-    for (int i = 0; i < n; ++i) visit(i, [&](std::int64_t) { ++count[i]; });
-    for (int i = 0; i < n; ++i) cand_off_[i + 1] = cand_off_[i] + count[i];
-    cand_.resize(cand_off_[n]);
-#pragma omp parallel for schedule(dynamic, 64) num_threads(cfg_.threads)
-    for (int i = 0; i < n; ++i) {
-      int pos = cand_off_[i];
-      visit(i, [&](std::int64_t key) { cand_[pos++] = key; });
+#pragma omp parallel num_threads(cfg_.threads)
+    {
+      std::vector<int> near;
+#pragma omp for schedule(dynamic, 64)
+      for (int i = 0; i < n; ++i) visit(i, near, [&](std::int64_t) { ++count[i]; });
+#pragma omp single
+      {
+        for (int i = 0; i < n; ++i) cand_off_[i + 1] = cand_off_[i] + count[i];
+        cand_.resize(cand_off_[n]);
+      }
+#pragma omp for schedule(dynamic, 64)
+      for (int i = 0; i < n; ++i) {
+        int pos = cand_off_[i];
+        visit(i, near, [&](std::int64_t key) { cand_[pos++] = key; });
+      }
     }
   }
   ++rebuilds_;
@@ -266,6 +272,11 @@ void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
       sf[nnew] = {res.f, res.ti};
       // Mesh torque about its pivot: the contact force -F acts at hit.point.
       wall_torque_[std::size_t(i) * kWallSlots + nnew] = cross(hit.point - mw.pivot(), -res.f);
+      if (mw.tracks_loads()) {  // Archard sliding speed, surface model as in the kernel (§1.4)
+        const double ci = ri - 0.5 * in.delta;
+        const Vec3 vt = in.vrel - dot(in.vrel, nrm) * nrm - cross(ci * in.wi, nrm);
+        slot_wear_[std::size_t(i) * kWallSlots + nnew] = std::abs(res.fn) * norm(vt);
+      }
       ++nnew;
     }
   }
@@ -354,6 +365,7 @@ void Simulation::dispatch_pair_pass() {
 void Simulation::compute_forces(bool final_kick) {
   const int n = int(p_.size());
   if (wall_torque_.size() != slots_.size()) wall_torque_.resize(slots_.size());
+  if (slot_wear_.size() != slots_.size()) slot_wear_.resize(slots_.size());
   if (!bonds_.empty()) bond_pass();
   dispatch_pair_pass();
 
@@ -464,6 +476,7 @@ void Simulation::compute_forces(bool final_kick) {
     for (int k = 0; k < np; ++k) plane_force_[k] = tot[k];
     for (int m = 0; m < nm; ++m) meshes_[m].set_result(tot[np + 2 * m], tot[np + 2 * m + 1]);
   }
+  if (nm > 0) mesh_loads_pass(final_kick);
 }
 
 void Simulation::ensure_forces() {

@@ -7,6 +7,9 @@ biotill_add_test(test_dem
     test_energy.cpp
     test_incline.cpp
     test_mesh.cpp
+    test_mesh_bins.cpp
+    test_mesh_loads.cpp
+    test_mesh_topology.cpp
     test_determinism.cpp
     test_clump.cpp
     test_bond.cpp

@@ -13,6 +13,7 @@
 #include "biotill/dem/mesh_wall.hpp"
 #include "biotill/dem/neighbor_list.hpp"
 #include "biotill/dem/particles.hpp"
+#include "biotill/dem/triangle_bins.hpp"
 #include "biotill/dem/walls.hpp"
 
 namespace biotill::dem {
@@ -23,6 +24,7 @@ struct SimulationConfig {
   double skin = 0.0;            ///< m Verlet skin; 0 = 0.1 * smallest diameter at first build
   int threads = 1;              ///< OpenMP threads of every loop
   int reorder_every = 10;       ///< Morton reordering every this many rebuilds (0 = never)
+  bool brute_force_mesh_search = false;  ///< test only: every triangle per particle, not the bins
 };
 
 /// One wall contact of one particle; kept across steps with its history.
@@ -105,6 +107,12 @@ class Simulation {
   MeshWall& mesh(int k) { return meshes_.at(k); }
   const MeshWall& mesh(int k) const { return meshes_.at(k); }
 
+  /// Largest distance any mesh vertex moves in one step at the rates of the
+  /// next step (speed x dt, >= the chord), m; 0 without moving meshes.
+  double max_mesh_travel_per_step() const;
+  /// Smallest particle radius, m (+infinity without particles).
+  double min_radius() const;
+
   /// Kinetic energy (translation + rotation), J.
   double kinetic_energy() const;
   /// Gravity potential -m g.x plus stored Hertz elastic energy of the pair
@@ -127,6 +135,7 @@ class Simulation {
   void index_bonds();
   void bond_pass();
   void wall_contacts(int i, WallSlot* slots_new, int& nnew);
+  void mesh_loads_pass(bool integrate);  // simulation_mesh.cpp
 
   ContactTable table_;
   SimulationConfig cfg_;
@@ -156,10 +165,12 @@ class Simulation {
   };
   std::vector<SlotForce> slot_force_;
   std::vector<Vec3> wall_torque_;
+  std::vector<double> slot_wear_;  // per slot: |F_n| |v_t,rel| for meshes tracking loads
   std::vector<Vec3> wall_part_;  // per-block wall sums  // per slot: torque on a mesh about its pivot
   // Mesh candidates per particle (CSR of keys), built at rebuild.
   std::vector<int> cand_off_;
   std::vector<std::int64_t> cand_;
+  TriangleBins tri_bins_;  // rebuilt at every rebuild from the current vertices
   std::vector<Vec3> plane_force_;
   std::vector<Vec3> plane_ref_;  // plane points at the last rebuild
   std::vector<std::function<void(const Simulation&)>> observers_;
