@@ -11,4 +11,8 @@ biotill_add_library(dem
     src/mesh_wall.cpp
     src/integrator.cpp
     src/simulation.cpp
-  DEPS biotill_common OpenMP::OpenMP_CXX)
+    src/simulation_state.cpp
+    src/mesh_wall_state.cpp
+    src/run.cpp
+    src/vtk.cpp
+  DEPS biotill_common fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

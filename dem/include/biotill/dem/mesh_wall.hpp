@@ -10,6 +10,11 @@
 
 namespace biotill::dem {
 
+namespace detail {
+class StateWriter;
+class StateReader;
+}  // namespace detail
+
 /// Which feature of a triangle is closest to a point (§5 barycentric regions).
 /// Edge k joins vertex k and vertex (k+1)%3.
 enum class TriFeature { face, edge0, edge1, edge2, vertex0, vertex1, vertex2 };
@@ -64,6 +69,21 @@ class MeshWall {
   Vec3 pivot() const { return pivot_; }
   Vec3 axis() const { return axis_; }
   void set_result(Vec3 f, Vec3 t) { force_ = f; torque_ = t; }
+
+  // Motion state (for output and checkpoints).
+  double rotation_angle() const { return theta_; }   ///< rad turned since t = 0
+  Vec3 displacement() const { return disp_; }        ///< m translated since t = 0
+  double current_omega() const { return omega_; }    ///< rad/s of the current step
+  Vec3 current_velocity() const { return vel_; }     ///< m/s of the current step
+
+  /// Checkpoint of everything that changes while running (angle, displacement,
+  /// rates, pivot, vertex positions, last force and torque); the prescribed
+  /// omega(t), v(t) functions and the topology are not part of it: the caller
+  /// rebuilds the mesh, then loads. load_state checks that the reference
+  /// vertices and triangles are the same (InputError otherwise). In
+  /// mesh_wall_state.cpp.
+  void save_state(detail::StateWriter& w) const;
+  void load_state(detail::StateReader& r);
 
  private:
   std::vector<Vec3> verts0_, verts_, verts_mark_;

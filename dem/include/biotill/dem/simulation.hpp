@@ -5,6 +5,8 @@
 // identical for any thread count (no atomics, no racing float sums).
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
+#include <string>
 #include <vector>
 
 #include "biotill/dem/contact_table.hpp"
@@ -80,6 +82,20 @@ class Simulation {
   long num_rebuilds() const { return rebuilds_; }
   /// Memory of particle, neighbour, history and force buffers, bytes.
   std::size_t memory_bytes() const;
+
+  /// Checkpoint: every quantity that evolves (particles, time, step and
+  /// rebuild counts, skin, neighbour list with contact histories in list
+  /// order, pair and wall-slot forces, wall candidates, plane points, mesh
+  /// motion state), so that load + run continues bitwise identically.
+  /// Binary, format in docs/dem.md "Run and checkpoints"; IoError on a failed
+  /// write. Not saved: observers, the thread count and prescribed motions
+  /// (std::function): rebuild the simulation the same way (same deck), then
+  /// load_state. In simulation_state.cpp.
+  void save_state(std::ostream& out) const;
+  /// Replaces the evolving state by the checkpoint's (all or nothing).
+  /// InputError naming `source` for a foreign, truncated or corrupt file or one
+  /// that does not match this simulation (dt, gravity, materials, walls, meshes).
+  void load_state(std::istream& in, const std::string& source = "checkpoint");
 
  private:
   void ensure_forces();
