@@ -8,4 +8,6 @@ biotill_add_test(test_dem
     test_incline.cpp
     test_mesh.cpp
     test_determinism.cpp
+    test_state.cpp
+    test_run.cpp
   DEPS biotill_dem)
