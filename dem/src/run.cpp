@@ -397,4 +397,17 @@ class Driver {
 
 RunSummary run_simulation(Simulation& sim, const RunOptions& opt) { return Driver(sim, opt).run(); }
 
+std::string progress_line(const RunProgress& p) {
+  const double r = p.particle_steps_per_s;
+  const std::string rate = r >= 1e9   ? fmt::format("{:.1f} G ", r / 1e9)
+                           : r >= 1e6 ? fmt::format("{:.1f} M ", r / 1e6)
+                           : r >= 1e3 ? fmt::format("{:.1f} k ", r / 1e3)
+                                      : fmt::format("{:.0f} ", r);
+  const long e = std::lround(std::max(0.0, p.eta_s));
+  const std::string eta = e >= 3600 ? fmt::format("{} h {:02d} m", e / 3600, (e % 3600) / 60)
+                          : e >= 60 ? fmt::format("{} m {} s", e / 60, e % 60)
+                                    : fmt::format("{} s", e);
+  return fmt::format("step {}/{}  {}particle-steps/s  ETA {}", p.step, p.total_steps, rate, eta);
+}
+
 }  // namespace biotill::dem

@@ -255,3 +255,17 @@ TEST(DemRun, ResumeErrors) {
   EXPECT_THROW(run_simulation(*again, o), biotill::InputError);
   fs::remove_all(d);
 }
+
+TEST(DemRun, ProgressLine) {
+  RunProgress p;
+  p.step = 1200;
+  p.total_steps = 50000;
+  p.particle_steps_per_s = 4.12e6;
+  p.eta_s = 133.4;
+  EXPECT_EQ(progress_line(p), "step 1200/50000  4.1 M particle-steps/s  ETA 2 m 13 s");
+  p.particle_steps_per_s = 950;
+  p.eta_s = 7322;
+  EXPECT_EQ(progress_line(p), "step 1200/50000  950 particle-steps/s  ETA 2 h 02 m");
+  p.eta_s = 9.6;
+  EXPECT_EQ(progress_line(p).substr(progress_line(p).size() - 8), "ETA 10 s");
+}

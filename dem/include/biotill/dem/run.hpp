@@ -59,4 +59,8 @@ struct RunSummary {
 /// left the domain; the last checkpoint written before stays in place.
 RunSummary run_simulation(Simulation& sim, const RunOptions& opt);
 
+/// One progress line for a terminal, e.g.
+/// "step 1200/50000  4.1 M particle-steps/s  ETA 2 m 13 s".
+std::string progress_line(const RunProgress& p);
+
 }  // namespace biotill::dem
