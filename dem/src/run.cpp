@@ -134,8 +134,11 @@ class Driver {
         }
       }
     } catch (const NumericalError& e) {
-      if (ts_.is_open()) ts_.flush();
-      write_summary(s, "diverged", e.what(), t0);
+      try {  // best effort: the NumericalError is what the caller must see
+        if (ts_.is_open()) ts_.flush();
+        write_summary(s, "diverged", e.what(), t0);
+      } catch (const std::exception&) {
+      }
       throw;
     }
     if (ts_.is_open()) {
@@ -163,13 +166,19 @@ class Driver {
     // checkpoint of an earlier run is mistaken for this one's.
     std::vector<std::string> stems = {"particles"};
     stems.insert(stems.end(), mesh_names_.begin(), mesh_names_.end());
+    std::vector<fs::path> old;
     for (const auto& e : fs::directory_iterator(dir_)) {
       const std::string f = e.path().filename().string();
       bool ours = f == "timeseries.csv" || f == "summary.json" || f == "checkpoint.json" ||
                   (starts_with(f, "checkpoint_") && ends_with(f, ".bin"));
       for (const auto& st : stems)
         ours = ours || f == st + ".pvd" || (starts_with(f, st + "_") && ends_with(f, ".vtp"));
-      if (ours && e.is_regular_file()) fs::remove(e.path());
+      if (ours && e.is_regular_file()) old.push_back(e.path());
+    }
+    for (const auto& f : old) {
+      std::error_code ec;
+      fs::remove(f, ec);
+      if (ec) throw IoError(fmt::format("cannot remove the old output '{}': {}", f.string(), ec.message()));
     }
     if (k_ts_ > 0) {
       std::ofstream out(dir_ / "timeseries.csv", std::ios::binary | std::ios::trunc);
