@@ -208,6 +208,8 @@ class Driver {
             jp.string(), k.at("timeseries").get<long>(), k.at("vtk").get<long>(), k.at("checkpoint").get<long>(),
             k_ts_, k_vtk_, k_ck_));
       ck_file_ = j.at("file").get<std::string>();
+      if (ck_file_.empty() || ck_file_.find_first_of("/\\") != std::string::npos)
+        throw InputError(fmt::format("{}: 'file' must be a file name in the same directory", jp.string()));
       rows_before_ = j.at("timeseries_rows").get<long>();
       ts_bytes_ = j.at("timeseries_bytes").get<std::uintmax_t>();
       for (const auto& e : j.at("snapshots")) snaps_.push_back({e.at("step").get<long>(), e.at("time_s").get<double>()});

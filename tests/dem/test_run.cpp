@@ -251,6 +251,16 @@ TEST(DemRun, ResumeErrors) {
   o.resume = true;
   o.timeseries_interval_s = 0.0005;
   EXPECT_THROW(run_simulation(*again, o), biotill::InputError);  // other intervals
+  // A truncated checkpoint binary: InputError naming it.
+  o.timeseries_interval_s = 0.001;
+  const std::string bin = nlohmann::json::parse(slurp(d / "checkpoint.json")).at("file");
+  fs::resize_file(d / bin, fs::file_size(d / bin) - 10);
+  try {
+    run_simulation(*again, o);
+    FAIL() << "no error";
+  } catch (const biotill::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bin + ": checkpoint is truncated"), std::string::npos) << e.what();
+  }
   o.timeseries_interval_s = -1;
   o.resume = false;
   EXPECT_THROW(run_simulation(*again, o), biotill::InputError);
