@@ -19,4 +19,8 @@ biotill_add_library(dem
     src/mesh_loads.cpp
     src/mesh_topology.cpp
     src/archard.cpp
-  DEPS biotill_common Eigen3::Eigen OpenMP::OpenMP_CXX)
+    src/simulation_state.cpp
+    src/mesh_wall_state.cpp
+    src/run.cpp
+    src/vtk.cpp
+  DEPS biotill_common Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

@@ -13,4 +13,6 @@ biotill_add_test(test_dem
     test_determinism.cpp
     test_clump.cpp
     test_bond.cpp
+    test_state.cpp
+    test_run.cpp
   DEPS biotill_dem)

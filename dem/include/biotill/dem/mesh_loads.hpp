@@ -32,8 +32,17 @@ struct GroupLoads {
   double wear_volume = 0;         ///< m^3 since reset_wear()
 };
 
+namespace detail {
+class StateWriter;
+class StateReader;
+}  // namespace detail
+
 class MeshLoads {
  public:
+  /// Checkpoint of the accumulators (mesh_wall_state.cpp); load checks that
+  /// tracking and triangle count match.
+  void save_state(detail::StateWriter& w) const;
+  void load_state(detail::StateReader& r);
   /// Enables tracking; areas from the (rigidly moving) vertices.
   void enable(const std::vector<Vec3>& verts, const std::vector<std::array<int, 3>>& tris,
               double wear_constant);
