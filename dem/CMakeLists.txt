@@ -11,4 +11,11 @@ biotill_add_library(dem
     src/mesh_wall.cpp
     src/integrator.cpp
     src/simulation.cpp
+    src/validation/setup.cpp
+    src/validation/registry.cpp
+    src/validation/impact.cpp
+    src/validation/mesh.cpp
+    src/validation/contact_laws.cpp
+    src/validation/incline.cpp
+    src/validation/energy.cpp
   DEPS biotill_common OpenMP::OpenMP_CXX)

@@ -4,8 +4,7 @@ biotill_add_test(test_dem
     test_contact_laws.cpp
     test_neighbor.cpp
     test_impact.cpp
-    test_energy.cpp
-    test_incline.cpp
     test_mesh.cpp
     test_determinism.cpp
+    test_validation.cpp
   DEPS biotill_dem)

@@ -9,7 +9,6 @@
 #include "biotill/dem/contact/jkr.hpp"
 #include "biotill/dem/contact/rolling.hpp"
 #include "biotill/dem/contact/tangential_history.hpp"
-#include "biotill/dem/contact_kernel.hpp"
 #include "biotill/dem/materials.hpp"
 
 using namespace biotill::dem;
@@ -127,36 +126,12 @@ TEST(DemHysteretic, LiggghtsHookeHysteresis) {
   EXPECT_EQ(hooke_damping(kMs, k, 1.0), 0.0);
 }
 
-TEST(DemJkr, Seed001ForceAndPullOff) {
+TEST(DemJkr, Seed001Force) {
   const double g = 0.5;
   EXPECT_NEAR(jkr_contact_radius(2.647806927526167e-05, kRs, kEs, g), 3e-4, 1e-13);
   EXPECT_NEAR(jkr_force(3e-4, kRs, kEs, g), 0.03783978881954397, 1e-14);
   EXPECT_NEAR(jkr_force(jkr_contact_radius(1e-4, kRs, kEs, 0.0), kRs, kEs, 0.0),
               4.0 / 3 * kEs * std::sqrt(kRs) * 1e-6, 1e-12);  // gamma = 0 -> Hertz
   EXPECT_NEAR(jkr_separation_overlap(kRs, kEs, g), -6.487032112395431e-06, 1e-17);
-  // EDEM pull-off -(3/2) pi gamma R* is the force at the critical radius a_c.
-  const double fpo = jkr_force(jkr_critical_radius(kRs, kEs, g), kRs, kEs, g);
-  EXPECT_NEAR(fpo / jkr_pulloff_force(kRs, g), 1.0, 0.02);
-  // Scan the stable branch: the curve's minimum is -3 pi gamma R*.
-  double fmin = 0;
-  for (double d = -6.48e-6; d < 5e-5; d += 1e-8)
-    fmin = std::min(fmin, jkr_force(jkr_contact_radius(d, kRs, kEs, g), kRs, kEs, g));
-  EXPECT_NEAR(fmin / jkr_min_force(kRs, g), 1.0, 1e-4);
-}
-
-TEST(DemKernel, SjkrCohesionForceIsKTimesArea) {
-  ContactModelSpec s;
-  s.cohesion = CohesionModel::sjkr;
-  s.cohesion_energy_density = 10540;
-  s.tangential = TangentialModel::none;
-  s.restitution = 1.0;
-  ContactTable t({Material{"soil", 2600, 1e7, 0.3}}, s);
-  const double ri = 4e-3, r = 2 * ri - kDelta;
-  ContactInput in{{0, 0, 1}, kDelta, r, ri, ri, kM, kM, {}, {}, {}};
-  ContactHistory h;
-  ContactOutput o;
-  ASSERT_TRUE(compute_contact(t.pair(0, 0), in, 1e-6, h, o));
-  const double area = cohesion_area(CohesionArea::sjkr, ri, ri, r, kDelta);
-  EXPECT_NEAR(o.fn, 0.3276290076922769 - 10540 * area, 1e-13);
-  EXPECT_NEAR(o.f.z, o.fn, 1e-16);
+  // The pull-off force and the curve minimum are the validation case jkr_pulloff.
 }

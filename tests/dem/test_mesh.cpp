@@ -1,6 +1,7 @@
-// Triangle-mesh walls (contact-models.md §5): feature ownership, face /
-// edge / vertex impacts without double counting, moving meshes, and the
-// mesh torque = sum r x F.
+// Triangle-mesh walls (contact-models.md §5): feature ownership, convex
+// edge / vertex impacts without double counting, moving meshes. The flat
+// floor rebound and the mesh torque are the validation cases
+// mesh_floor_rebound and mesh_torque (test_validation.cpp).
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
@@ -78,21 +79,6 @@ TEST(DemMesh, CubeEdgesOwnedOnce) {
   EXPECT_EQ(corners, 8);  // each cube corner once
 }
 
-TEST(DemMesh, TriangulatedFloorMatchesPlaneAtFaceEdgeVertex) {
-  const double e = 0.5;
-  const double ref = plane_rebound(e);
-  // floor_mesh(0.02, 2): nodes at -0.02, 0, 0.02; the diagonal x = y inside each square.
-  const Vec3 face{0.012, 0.004, R + 1e-6}, edge{0.0, 0.007, R + 1e-6}, diag{0.01, 0.01, R + 1e-6},
-      vertex{0.0, 0.0, R + 1e-6};
-  for (Vec3 at : {face, edge, diag, vertex}) {
-    int mc = 0;
-    const double r = mesh_rebound(floor_mesh(0.02, 2, 0), at, e, &mc);
-    RecordProperty("ratio_" + std::to_string(at.x) + "_" + std::to_string(at.y), std::to_string(r / ref));
-    EXPECT_NEAR(r / ref, 1.0, 0.005) << "at " << at.x << "," << at.y;
-    EXPECT_EQ(mc, 1) << "double counted at " << at.x << "," << at.y;
-  }
-}
-
 TEST(DemMesh, ConvexRidgeEdgeAndApexVertex) {
   const double e = 0.5, ref = plane_rebound(e), s = 0.3;  // slopes 0.3 down from the ridge
   MeshWall ridge({{-0.02, -0.02, -0.02 * s}, {0, -0.02, 0}, {0, 0.02, 0}, {-0.02, 0.02, -0.02 * s},
@@ -150,39 +136,4 @@ TEST(DemMesh, RotationMovesVerticesAndVelocity) {
   EXPECT_NEAR(m.vertices()[0].y, 0.1, 1e-12);
   const Vec3 v = m.velocity_at({0, 0.1, 0});
   EXPECT_NEAR(v.x, -M_PI / 2 * 0.1, 1e-12);
-}
-
-TEST(DemMesh, TorqueIsSumOfRCrossF) {
-  SimulationConfig c;
-  c.dt = 2e-6;
-  Simulation sim(table(spec(0.2)), c);
-  MeshWall f = floor_mesh(0.05, 3, 0);
-  f.set_rotation({0.01, -0.02, 0}, {0, 1, 0}, [](double) { return 0.0; });
-  sim.add_mesh(std::move(f));
-  const double Es = effective_youngs(soil(), soil());
-  const Vec3 at[3] = {{0.02, 0.01, 0}, {-0.03, 0.005, 0}, {0.004, -0.035, 0}};
-  const double radii[3] = {4e-3, 3e-3, 5e-3};
-  for (int k = 0; k < 3; ++k) {
-    const double m = 2600 * 4.0 / 3 * M_PI * std::pow(radii[k], 3);
-    const double d = std::pow(m * 9.81 / (4.0 / 3 * Es * std::sqrt(radii[k])), 2.0 / 3);
-    sim.add_sphere({at[k].x, at[k].y, radii[k] - d}, radii[k], 0);
-  }
-  sim.run(20000);
-  Vec3 expect{}, ftot{};
-  const Vec3 p{0.01, -0.02, 0};
-  for (int k = 0; k < 3; ++k) {
-    const int i = sim.index_of(k);
-    const Vec3 contact{sim.particles().x[i].x, sim.particles().x[i].y, 0};
-    const Vec3 Fmesh = sim.particles().mass[i] * Vec3{0, 0, -9.81};  // statics: the weight
-    expect += cross(contact - p, Fmesh);
-    ftot += Fmesh;
-  }
-  // The mesh carries the weights: F = sum m g, T_p = sum (c - p) x (m g).
-  const Vec3 T = sim.mesh(0).torque_about_pivot();
-  EXPECT_NEAR(sim.mesh(0).force().z, ftot.z, 1e-3 * std::abs(ftot.z));
-  EXPECT_NEAR(T.x, expect.x, 1e-3 * norm(expect));
-  EXPECT_NEAR(T.y, expect.y, 1e-3 * norm(expect));
-  EXPECT_NEAR(T.z, 0.0, 1e-6 * norm(expect));
-  const Vec3 T0 = sim.mesh(0).torque_about({0, 0, 0});
-  EXPECT_NEAR(T0.x, expect.x + cross(p, ftot).x, 1e-3 * norm(expect));
 }
