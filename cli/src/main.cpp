@@ -1,6 +1,7 @@
 // biotill: one command line for the photo -> curves -> blade -> soil pipeline.
 // Exit codes: 0 success, 1 internal error, 2 bad input or usage,
-// 3 numerical failure (no trustworthy answer), 4 file-system error.
+// 3 numerical failure (no trustworthy answer), 4 file-system error,
+// 5 a validation check out of tolerance (biotill validate).
 #include <malloc.h>
 
 #include <algorithm>
