@@ -5,6 +5,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <ostream>
 #include <set>
 
 #include "biotill/common/error.hpp"
@@ -14,6 +15,11 @@ using biotill::dem::dem_validation_case;
 using biotill::dem::dem_validation_cases;
 using biotill::dem::ValidationCase;
 using biotill::dem::ValidationCheck;
+
+namespace biotill::dem {
+// gtest prints a parameter on failure; the name says which case it was.
+void PrintTo(const ValidationCase& c, std::ostream* os) { *os << c.name; }
+}  // namespace biotill::dem
 
 namespace {
 class DemValidation : public ::testing::TestWithParam<ValidationCase> {};

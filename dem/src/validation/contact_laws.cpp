@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "biotill/dem/contact/jkr.hpp"
 #include "biotill/dem/contact_kernel.hpp"
 #include "setup.hpp"
 
@@ -25,18 +26,31 @@ double normal_force(const ContactTable& t, ContactHistory& h, double ri, double 
   return o.fn;
 }
 
-// Two R = 4 mm spheres (R* = 2 mm) with gamma = 0.5 J/m^2 pulled apart
-// quasi-statically (no velocity, so no damping) from 50 um overlap: the last
-// force before the kernel lets go is the pull-off force under displacement
-// control; the break point is bisected to 1e-16 m because F ~ sqrt(delta -
-// delta_c) there.
+// Two R = 4 mm spheres (R* = 2 mm), gamma = 0.5 J/m^2, seed 001 / §7.
+// EDEM's a_c = [(9 pi gamma R*^2 / 2E*)(3/4 - 1/sqrt 2)]^(1/3) lies below the
+// turning point of delta(a) (a_t^3 = pi gamma R*^2 / 4E*), i.e. on the
+// unstable branch: the engine, which follows the stable branch, never has
+// a = a_c. So the EDEM pull-off -1.5 pi gamma R* is checked as eq 5 (the
+// engine's jkr_force) at a_c, and the quasi-static pull apart through the
+// kernel (no velocity, no damping; the break point bisected to 1e-16 m) is
+// checked against its own theory: release at delta_c with the stable-branch
+// force there, and the curve minimum -3 pi gamma R* on the way.
 std::vector<ValidationCheck> jkr() {
   ContactModelSpec s;
   s.normal = NormalModel::jkr;
   s.tangential = TangentialModel::none;
   s.surface_energy = 0.5;
   const ContactTable t = soil_table(s);
-  const double gamma = s.surface_energy, Rs = kR / 2;
+  const double g = s.surface_energy, Rs = kR / 2, Es = effective_youngs(soil(), soil());
+  const double ac = std::cbrt(9 * M_PI * g * Rs * Rs / (2 * Es) * (0.75 - 1 / std::sqrt(2.0)));
+  auto overlap = [&](double a) { return a * a / Rs - std::sqrt(4 * M_PI * g * a / Es); };
+  auto eq5 = [&](double a) { return -4 * std::sqrt(M_PI * g * Es) * std::pow(a, 1.5) + 4 * Es * a * a * a / (3 * Rs); };
+  const double dc = overlap(ac);
+  // Stable-branch contact radius at delta_c: bisection above the turning point.
+  double lo = std::cbrt(M_PI * g * Rs * Rs / (4 * Es)), hi = 1e-3;
+  for (int it = 0; it < 200; ++it) ((overlap(0.5 * (lo + hi)) < dc) ? lo : hi) = 0.5 * (lo + hi);
+  const double f_release = eq5(0.5 * (lo + hi));
+
   ContactHistory h;
   double fmin = 0, d = 5e-5, step = 1e-9, last = 0;
   while (step > 1e-16) {
@@ -49,9 +63,14 @@ std::vector<ValidationCheck> jkr() {
     last = f;
     fmin = std::min(fmin, f);
   }
-  return {rel_check("pull-off force (EDEM F_pullout, eq 5 at a_c)", "N", last, -1.5 * M_PI * gamma * Rs, 0.02),
-          rel_check("curve minimum force (classical JKR -3 pi gamma R*, informational)", "N", fmin,
-                    -3.0 * M_PI * gamma * Rs, 1e-4)};
+  const double fpo = -1.5 * M_PI * g * Rs;
+  return {rel_check("EDEM pull-off: eq 5 (jkr_force) at a_c = -1.5 pi gamma R*", "N", jkr_force(ac, Rs, Es, g), fpo,
+                    0.02),
+          rel_check("pulled apart: overlap at release = delta_c", "m", d, dc, 1e-9),
+          rel_check("pulled apart: force at release (eq 5, stable branch at delta_c)", "N", last,
+                    f_release, 1e-6),
+          rel_check("pulled apart: curve minimum (classical JKR -3 pi gamma R*, informational)", "N", fmin,
+                    -3.0 * M_PI * g * Rs, 1e-4)};
 }
 
 // k = 10540 J/m^3, R_i = 4 mm on R_j = 3 mm and on a wall, overlap 0.1 mm.
@@ -169,7 +188,8 @@ std::vector<ValidationCheck> hysteretic() {
 std::vector<ValidationCase> contact_law_cases() {
   return {
       {"jkr_pulloff",
-       "JKR V1 (seed 001 eq 5), R* = 2 mm, gamma = 0.5 J/m^2, pulled apart quasi-statically: pull-off = -1.5 pi gamma R*",
+       "JKR V1 (seed 001 eq 5, §7), R* = 2 mm, gamma = 0.5 J/m^2: EDEM pull-off -1.5 pi gamma R* at a_c; quasi-static pull "
+       "apart through the kernel: release at delta_c, curve minimum -3 pi gamma R*",
        jkr},
       {"linear_cohesion",
        "linear cohesion in the kernel, k = 10540 J/m^3, 0.1 mm overlap, pp and wall: F = -k A for each area convention",
