@@ -27,13 +27,17 @@ struct DemOpts {
   std::string json;
 };
 
+// Dimensionless quantities (unit "-") are printed without a unit.
+std::string with_unit(const std::string& number, const std::string& unit) {
+  return unit == "-" ? number : number + " " + unit;
+}
 std::string tolerance_text(const dem::ValidationCheck& k) {
-  return k.relative ? fmt::format("{:.3g} rel", k.tolerance) : fmt::format("{:.3g} {}", k.tolerance, k.unit);
+  return k.relative ? fmt::format("{:.3g} rel", k.tolerance) : with_unit(fmt::format("{:.3g}", k.tolerance), k.unit);
 }
 std::string error_text(const dem::ValidationCheck& k) {
-  return k.relative ? fmt::format("{:.2e}", k.error()) : fmt::format("{:.2e} {}", k.error(), k.unit);
+  return k.relative ? fmt::format("{:.2e}", k.error()) : with_unit(fmt::format("{:.2e}", k.error()), k.unit);
 }
-std::string value_text(double v, const std::string& unit) { return fmt::format("{:.7g} {}", v, unit); }
+std::string value_text(double v, const std::string& unit) { return with_unit(fmt::format("{:.7g}", v), unit); }
 
 void print_table(const std::vector<dem::ValidationCheck>& checks) {
   const char* head[] = {"case", "quantity", "measured", "expected", "rel. error", "tolerance", "result"};
