@@ -23,4 +23,12 @@ biotill_add_library(dem
     src/mesh_wall_state.cpp
     src/run.cpp
     src/vtk.cpp
+    src/validation/setup.cpp
+    src/validation/registry.cpp
+    src/validation/impact.cpp
+    src/validation/mesh.cpp
+    src/validation/contact_laws.cpp
+    src/validation/incline.cpp
+    src/validation/energy.cpp
+    src/validation/clumps.cpp
   DEPS biotill_common Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

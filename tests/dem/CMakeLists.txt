@@ -4,8 +4,6 @@ biotill_add_test(test_dem
     test_contact_laws.cpp
     test_neighbor.cpp
     test_impact.cpp
-    test_energy.cpp
-    test_incline.cpp
     test_mesh.cpp
     test_mesh_bins.cpp
     test_mesh_loads.cpp
@@ -15,4 +13,5 @@ biotill_add_test(test_dem
     test_bond.cpp
     test_state.cpp
     test_run.cpp
+    test_validation.cpp
   DEPS biotill_dem)
