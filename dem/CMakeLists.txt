@@ -11,4 +11,14 @@ biotill_add_library(dem
     src/mesh_wall.cpp
     src/integrator.cpp
     src/simulation.cpp
-  DEPS biotill_common OpenMP::OpenMP_CXX)
+    src/size_distribution.cpp
+    src/insertion.cpp
+    src/deck/keys.cpp
+    src/deck/yaml_reader.cpp
+    src/deck/parse.cpp
+    src/deck/time_step.cpp
+    src/deck/mesh_load.cpp
+    src/deck/build.cpp
+  DEPS biotill_common biotill_geometry OpenMP::OpenMP_CXX)
+# yaml-cpp only in src/deck/ (decks); not exposed by any public header.
+target_link_libraries(biotill_dem PRIVATE yaml-cpp)

@@ -1,0 +1,123 @@
+#pragma once
+// YAML simulation decks (docs/deck.md): parsing and validation into a Deck,
+// and the Deck -> Simulation builder. SI units inside; mesh files are in
+// millimetres unless the deck says otherwise. Every key has a unit, a default
+// and a doc line in one registry (src/deck/keys.cpp), rendered by
+// deck_keys_markdown().
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "biotill/dem/contact_table.hpp"
+#include "biotill/dem/insertion.hpp"
+#include "biotill/dem/materials.hpp"
+#include "biotill/dem/simulation.hpp"
+
+namespace biotill::dem {
+
+struct DeckOutputs {
+  double timeseries_interval_s = 1e-3;  ///< 0 = off
+  double vtk_interval_s = 0;            ///< 0 = off
+  double checkpoint_interval_s = 0;     ///< 0 = off
+  std::string directory;                ///< empty: the runner's default
+};
+
+struct DeckContact {
+  std::string material_a, material_b;
+  ContactModelSpec spec;
+};
+
+struct DeckSphere {
+  Vec3 offset;        ///< m, from the clump's reference point
+  double radius = 0;  ///< m
+};
+
+struct DeckTemplate {
+  std::string name, material;
+  double radius = 0;                ///< m, single sphere (0 for a clump)
+  std::vector<DeckSphere> spheres;  ///< non-empty: a multi-sphere clump
+  SizeDistribution size;
+  bool is_clump() const { return !spheres.empty(); }
+  /// Bounding radius of the nominal template (sphere radius or max |offset| + r), m.
+  double bounding_radius() const;
+  /// Smallest sphere radius of the nominal template, m.
+  double smallest_radius() const;
+};
+
+struct DeckInsertion {
+  std::string template_name;
+  Region region;
+  long count = 0;              ///< or
+  double bulk_density = 0;     ///< kg/m^3 of the region (mass = bulk_density * volume), or
+  double mass = 0;             ///< kg
+  InsertionSpec::Placement placement = InsertionSpec::Placement::random;
+  long attempts_per_particle = 1000;
+  Vec3 velocity;               ///< m/s
+};
+
+struct DeckWall {
+  enum class Kind { box, plane };
+  Kind kind = Kind::plane;
+  Vec3 lo, hi;           ///< box, m
+  Vec3 point, normal;    ///< plane, m
+  Vec3 velocity;         ///< plane translation, m/s
+  std::string material;
+};
+
+/// omega(t) = omega * min(1, t / ramp) for ramp > 0, else omega (rad/s).
+double ramped_omega(double omega, double ramp_s, double t);
+
+struct DeckMesh {
+  std::string file;              ///< as resolved (relative to the deck's folder)
+  std::string material;
+  double unit_to_m = 1e-3;       ///< file units -> m
+  bool allow_open = false;
+  Vec3 offset;                   ///< m, added after unit conversion
+  std::vector<Vec3> vertices;    ///< m, loaded and checked by parse_deck
+  std::vector<std::array<int, 3>> triangles;
+  bool rotates = false;
+  Vec3 rotation_point, rotation_axis{0, 1, 0};  ///< m
+  double omega_rad_s = 0;        ///< final rate, rad/s
+  double ramp_s = 0;             ///< omega(t) = omega * min(1, t / ramp)
+  Vec3 velocity;                 ///< m/s translation (superposed with rotation)
+  /// omega(t), rad/s.
+  double omega_at(double t) const;
+};
+
+struct Deck {
+  std::string path;
+  double duration_s = 0;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  DeckOutputs outputs;
+  std::vector<std::string> warnings;
+
+  Vec3 gravity{0, 0, -9.81};       ///< m/s^2
+  double dt_s = 0;                 ///< resolved time step, s
+  double rayleigh_time_s = 0;      ///< of the smallest particle, s
+  double skin_m = 0;               ///< 0 = engine default
+  std::vector<Material> materials; ///< index = material type id
+  std::vector<DeckContact> contacts;
+  std::vector<DeckTemplate> templates;
+  std::vector<DeckInsertion> insertions;
+  std::vector<DeckWall> walls;
+  std::vector<DeckMesh> meshes;
+
+  int material_index(const std::string& name) const;
+  const DeckTemplate& template_named(const std::string& name) const;
+};
+
+/// Reads and parses the file; InputError naming the file for a missing file.
+Deck load_deck(const std::string& path);
+/// Parses and validates; relative mesh paths are resolved against the folder
+/// of name_for_messages. Throws InputError "name:line: key 'a.b': what".
+Deck parse_deck(const std::string& yaml_text, const std::string& name_for_messages);
+/// Creates the simulation: contact table, walls, moving meshes, and the
+/// inserted particles (seeded: the same deck gives the same particles).
+std::unique_ptr<Simulation> build_simulation(const Deck& deck);
+/// The key reference table (Markdown) from the registry.
+std::string deck_keys_markdown();
+
+}  // namespace biotill::dem

@@ -1,0 +1,68 @@
+// Deck -> Simulation: contact table, walls, moving meshes and the seeded
+// particle insertions, in deck order.
+#include "biotill/common/error.hpp"
+#include "biotill/dem/deck.hpp"
+#include "biotill/dem/rng.hpp"
+
+namespace biotill::dem {
+
+std::unique_ptr<Simulation> build_simulation(const Deck& d) {
+  for (std::size_t i = 0; i < d.templates.size(); ++i)
+    if (d.templates[i].is_clump())
+      throw InputError(d.path + ": the deck uses clumps (templates[" + std::to_string(i) + "].spheres, template '" +
+                       d.templates[i].name + "'); this engine builds single spheres only (templates[].radius)");
+
+  ContactTable table(d.materials, ContactModelSpec{});
+  for (const auto& c : d.contacts) table.set(d.material_index(c.material_a), d.material_index(c.material_b), c.spec);
+  SimulationConfig cfg;
+  cfg.dt = d.dt_s;
+  cfg.gravity = d.gravity;
+  cfg.skin = d.skin_m;
+  cfg.threads = d.threads;
+  auto sim = std::make_unique<Simulation>(std::move(table), cfg);
+
+  for (const auto& w : d.walls) {
+    const int mat = d.material_index(w.material);
+    if (w.kind == DeckWall::Kind::box)
+      sim->add_box(w.lo, w.hi, mat);
+    else
+      sim->add_plane(PlaneWall{w.point, w.normal, mat, w.velocity});
+  }
+  for (const auto& m : d.meshes) {
+    MeshWall mw(m.vertices, m.triangles, d.material_index(m.material));
+    if (m.rotates) {
+      const double omega = m.omega_rad_s, ramp = m.ramp_s;
+      mw.set_rotation(m.rotation_point, m.rotation_axis,
+                      [omega, ramp](double t) { return ramped_omega(omega, ramp, t); });
+    }
+    if (norm2(m.velocity) > 0) {
+      const Vec3 v = m.velocity;
+      mw.set_translation([v](double) { return v; });
+    }
+    sim->add_mesh(std::move(mw));
+  }
+
+  std::vector<InsertedSphere> placed;
+  for (std::size_t k = 0; k < d.insertions.size(); ++k) {
+    const DeckInsertion& ins = d.insertions[k];
+    const DeckTemplate& t = d.template_named(ins.template_name);
+    const int mat = d.material_index(t.material);
+    InsertionSpec s;
+    s.region = ins.region;
+    s.size = t.size;
+    s.nominal_radius = t.radius;
+    s.count = ins.count;
+    s.target_mass = ins.bulk_density > 0 ? ins.bulk_density * ins.region.volume() : ins.mass;
+    s.density = d.materials[mat].density;
+    s.placement = ins.placement;
+    s.attempts_per_particle = ins.attempts_per_particle;
+    s.seed = mix_seed(d.seed, k);
+    s.what = d.path + ": insertions[" + std::to_string(k) + "]";
+    const auto out = insert_spheres(s, placed);
+    for (const auto& p : out) sim->add_sphere(p.x, p.radius, mat, ins.velocity);
+    placed.insert(placed.end(), out.begin(), out.end());
+  }
+  return sim;
+}
+
+}  // namespace biotill::dem

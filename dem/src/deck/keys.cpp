@@ -1,0 +1,206 @@
+#include "keys.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "biotill/dem/deck.hpp"
+
+namespace biotill::dem::detail {
+
+namespace {
+constexpr double kNo = 1, kNone = 0;  // warn_lo > warn_hi: no range check
+#define NORANGE kNo, kNone
+}  // namespace
+
+// Physical ranges are the usual values for soil DEM (seeds 000-004, EDEM and
+// LIGGGHTS manuals); outside them the deck still runs, with a warning, because
+// a value three decades off is usually a unit slip (1.82 for 1.82e6 Pa).
+const std::vector<DeckKey>& deck_keys() {
+  static const std::vector<DeckKey> k = {
+      {"duration", "number", "s", "required", 1e-4, 1e3, "simulated time"},
+      {"seed", "integer", "-", "1", NORANGE, "seed of every random draw (sizes, positions)"},
+      {"threads", "integer", "-", "1", NORANGE, "OpenMP threads (results are identical for any count)"},
+      {"gravity", "vec3", "m/s^2", "[0, 0, -9.81]", NORANGE, "gravitational acceleration"},
+      {"time_step", "map", "-", "-", NORANGE, "time step: give dt or rayleigh_fraction"},
+      {"time_step.dt", "number", "s", "-", 1e-8, 1e-3,
+       "explicit step; must not exceed the Rayleigh time of the smallest particle"},
+      {"time_step.rayleigh_fraction", "number", "-", "0.2", 0.05, 0.4,
+       "step as a fraction of the Rayleigh time of the smallest particle (EDEM 0.2)"},
+      {"neighbour", "map", "-", "-", NORANGE, "neighbour list"},
+      {"neighbour.skin", "number", "m", "0", NORANGE,
+       "Verlet skin; 0 = 0.1 x smallest diameter (engine default)"},
+      {"outputs", "map", "-", "-", NORANGE, "what the runner writes"},
+      {"outputs.timeseries_interval", "number", "s", "0.001", NORANGE, "time-series CSV row interval; 0 = off"},
+      {"outputs.vtk_interval", "number", "s", "0", NORANGE, "VTK snapshot interval; 0 = off"},
+      {"outputs.checkpoint_interval", "number", "s", "0", NORANGE, "checkpoint interval; 0 = off"},
+      {"outputs.directory", "string", "-", "\"\"", NORANGE,
+       "output folder, relative to the deck; empty = the runner's default"},
+      {"materials", "list", "-", "required", NORANGE, "material definitions"},
+      {"materials[].name", "string", "-", "required", NORANGE, "name used by contacts, templates, walls, meshes"},
+      {"materials[].density", "number", "kg/m^3", "required", 500, 20000, "solid density"},
+      {"materials[].youngs_modulus", "number", "Pa", "-", 1e5, 1e12,
+       "Young's modulus E (give this or shear_modulus)"},
+      {"materials[].shear_modulus", "number", "Pa", "-", 1e5, 5e11,
+       "shear modulus G; E = 2G(1 + nu) (EDEM input)"},
+      {"materials[].poisson_ratio", "number", "-", "0.3", 0.05, 0.49, "Poisson ratio nu, in [0, 0.5]"},
+      {"materials[].yield_strength", "number", "Pa", "0", 1e3, 1e10,
+       "yield strength; used by normal: hysteretic_spring (seed 004 eq 3)"},
+      {"contacts", "list", "-", "required", NORANGE,
+       "contact law per material pair; every particle-particle and particle-wall pair needs one"},
+      {"contacts[].materials", "list", "-", "required", NORANGE, "the two material names, e.g. [soil, steel]"},
+      {"contacts[].normal", "hertz | hooke | hysteretic_spring | hooke_hysteresis | jkr", "-", "hertz",
+       NORANGE, "normal sub-model (docs/dem.md)"},
+      {"contacts[].tangential", "none | history", "-", "history", NORANGE, "tangential sub-model"},
+      {"contacts[].cohesion", "none | sjkr | sjkr2 | edem_linear_v1 | edem_linear_v2", "-", "none", NORANGE,
+       "cohesion sub-model"},
+      {"contacts[].rolling", "none | cdt | epsd2 | edem_standard", "-", "none", NORANGE, "rolling sub-model"},
+      {"contacts[].restitution", "number", "-", "0.5", 0.05, 1.0, "coefficient of restitution e, (0, 1]"},
+      {"contacts[].friction", "number", "-", "0.5", 0.0, 1.5, "sliding friction mu"},
+      {"contacts[].rolling_friction", "number", "-", "0", 0.0, 0.6, "rolling friction mu_r"},
+      {"contacts[].cohesion_energy_density", "number", "J/m^3", "0", 0.0, 1e6,
+       "cohesion energy density k (sjkr, EDEM linear cohesion)"},
+      {"contacts[].surface_energy", "number", "J/m^2", "0", 0.0, 100, "JKR surface energy gamma"},
+      {"contacts[].characteristic_velocity", "number", "m/s", "1", 0.01, 100,
+       "hooke / hooke_hysteresis characteristic velocity"},
+      {"contacts[].coefficient_max_elastic_stiffness", "number", "-", "1", 1.0, 100,
+       "hooke_hysteresis k2max/k1"},
+      {"contacts[].coefficient_adhesion_stiffness", "number", "-", "0", 0.0, 10, "hooke_hysteresis kc/k1"},
+      {"contacts[].coefficient_plasticity_depth", "number", "-", "0", 0.0, 1, "hooke_hysteresis phi_f"},
+      {"contacts[].tangential_stiffness_factor", "number", "-", "1", 0.1, 2,
+       "hysteretic_spring tangential stiffness / K_1 (EDEM stiffness factor)"},
+      {"contacts[].tangential_damping", "bool", "-", "true", NORANGE, "viscous tangential damping"},
+      {"contacts[].tangential_reduce", "bool", "-", "false", NORANGE,
+       "cohesion enters the Coulomb and rolling limits"},
+      {"templates", "list", "-", "-", NORANGE, "particle templates"},
+      {"templates[].name", "string", "-", "required", NORANGE, "name used by insertions"},
+      {"templates[].material", "string", "-", "required", NORANGE, "material name"},
+      {"templates[].radius", "number", "m", "-", 1e-5, 0.5, "single sphere radius (nominal)"},
+      {"templates[].spheres", "list", "-", "-", NORANGE, "multi-sphere clump (instead of radius)"},
+      {"templates[].spheres[].offset", "vec3", "m", "[0, 0, 0]", NORANGE,
+       "sphere centre from the clump reference point"},
+      {"templates[].spheres[].radius", "number", "m", "required", 1e-5, 0.5, "sphere radius"},
+      {"templates[].size", "map", "-", "-", NORANGE, "size distribution: scale factor of the nominal size"},
+      {"templates[].size.distribution", "constant | uniform | normal", "-", "constant", NORANGE,
+       "constant; uniform on [min, max]; normal(mean, sd) truncated to [min, max]"},
+      {"templates[].size.min", "number", "-", "1", 0.1, 10, "lower factor (uniform bound, normal truncation)"},
+      {"templates[].size.max", "number", "-", "1", 0.1, 10, "upper factor (uniform bound, normal truncation)"},
+      {"templates[].size.mean", "number", "-", "1", 0.1, 10, "normal: mean factor"},
+      {"templates[].size.sd", "number", "-", "0", 0.0, 1, "normal: standard deviation of the factor"},
+      {"insertions", "list", "-", "-", NORANGE, "particle insertions, done in order, none overlapping"},
+      {"insertions[].template", "string", "-", "required", NORANGE, "template name"},
+      {"insertions[].region", "map", "-", "required", NORANGE, "where particles are placed (wholly inside)"},
+      {"insertions[].region.type", "box | cylinder", "-", "box", NORANGE, "region shape"},
+      {"insertions[].region.min", "vec3", "m", "-", NORANGE, "box: lower corner"},
+      {"insertions[].region.max", "vec3", "m", "-", NORANGE, "box: upper corner"},
+      {"insertions[].region.base", "vec3", "m", "-", NORANGE, "cylinder: centre of the base disc"},
+      {"insertions[].region.axis", "vec3", "-", "[0, 0, 1]", NORANGE, "cylinder: axis direction"},
+      {"insertions[].region.radius", "number", "m", "-", NORANGE, "cylinder: radius"},
+      {"insertions[].region.length", "number", "m", "-", NORANGE, "cylinder: length along the axis"},
+      {"insertions[].count", "integer", "-", "-", NORANGE, "number of particles (or bulk_density, or mass)"},
+      {"insertions[].bulk_density", "number", "kg/m^3", "-", 200, 2500,
+       "particle mass per region volume (seed 000: 1563)"},
+      {"insertions[].mass", "number", "kg", "-", NORANGE, "total particle mass"},
+      {"insertions[].placement", "random | lattice", "-", "random", NORANGE,
+       "seeded random non-overlapping, or a cubic lattice of one largest diameter"},
+      {"insertions[].attempts", "integer", "-", "1000", NORANGE, "random: tries per particle before failing"},
+      {"insertions[].velocity", "vec3", "m/s", "[0, 0, 0]", NORANGE, "initial velocity"},
+      {"walls", "list", "-", "-", NORANGE, "analytic walls"},
+      {"walls[].type", "box | plane", "-", "required", NORANGE, "six inward planes of a box, or one plane"},
+      {"walls[].material", "string", "-", "required", NORANGE, "material name"},
+      {"walls[].min", "vec3", "m", "-", NORANGE, "box: lower corner"},
+      {"walls[].max", "vec3", "m", "-", NORANGE, "box: upper corner"},
+      {"walls[].point", "vec3", "m", "-", NORANGE, "plane: a point on it"},
+      {"walls[].normal", "vec3", "-", "-", NORANGE, "plane: normal pointing to the particles"},
+      {"walls[].velocity", "vec3", "m/s", "[0, 0, 0]", NORANGE, "plane: translation velocity"},
+      {"meshes", "list", "-", "-", NORANGE, "triangle-mesh walls from STL/OBJ files, with motion"},
+      {"meshes[].file", "string", "-", "required", NORANGE, "mesh file, relative to the deck"},
+      {"meshes[].material", "string", "-", "required", NORANGE, "material name"},
+      {"meshes[].unit", "mm | cm | m | in", "-", "mm", NORANGE, "length unit of the file (CAD: mm)"},
+      {"meshes[].allow_open", "bool", "-", "false", NORANGE,
+       "accept an open (but manifold) mesh, e.g. a flat plate"},
+      {"meshes[].offset", "vec3", "m", "[0, 0, 0]", NORANGE, "translation after unit conversion"},
+      {"meshes[].rotation", "map", "-", "-", NORANGE, "rotation about an axis through a point"},
+      {"meshes[].rotation.point", "vec3", "m", "[0, 0, 0]", NORANGE, "a point on the axis (after offset)"},
+      {"meshes[].rotation.axis", "vec3", "-", "[0, 1, 0]", NORANGE, "axis direction (right-handed)"},
+      {"meshes[].rotation.rpm", "number", "rev/min", "-", 0, 3000, "rate (or rad_per_s)"},
+      {"meshes[].rotation.rad_per_s", "number", "rad/s", "-", 0, 300, "rate (or rpm)"},
+      {"meshes[].rotation.ramp_time", "number", "s", "0", NORANGE,
+       "omega rises linearly from 0 over this time; 0 = constant"},
+      {"meshes[].translation", "map", "-", "-", NORANGE, "translation (superposed on rotation)"},
+      {"meshes[].translation.velocity", "vec3", "m/s", "[0, 0, 0]", NORANGE,
+       "velocity of the mesh and its rotation axis"},
+  };
+  return k;
+}
+
+const DeckKey* find_key(const std::string& path) {
+  for (const auto& k : deck_keys())
+    if (path == k.path) return &k;
+  return nullptr;
+}
+
+std::vector<std::string> child_keys(const std::string& parent) {
+  std::vector<std::string> out;
+  const std::string pre = parent.empty() ? "" : parent + ".";
+  for (const auto& k : deck_keys()) {
+    const std::string p = k.path;
+    if (p.compare(0, pre.size(), pre) != 0) continue;
+    std::string rest = p.substr(pre.size());
+    if (rest.find('.') == std::string::npos && rest.find("[]") == std::string::npos) out.push_back(rest);
+  }
+  return out;
+}
+
+namespace {
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t prev = d[0];
+    d[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t t = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = t;
+    }
+  }
+  return d[b.size()];
+}
+}  // namespace
+
+std::string closest_key(const std::string& parent, const std::string& key) {
+  std::string best;
+  std::size_t bd = std::string::npos;
+  for (const auto& c : child_keys(parent)) {
+    const std::size_t d = edit_distance(key, c);
+    if (d < bd) bd = d, best = c;
+  }
+  // A misspelling: at most a third of the letters wrong (at least 2 allowed).
+  return bd <= std::max<std::size_t>(2, key.size() / 3) ? best : "";
+}
+
+}  // namespace biotill::dem::detail
+
+namespace biotill::dem {
+
+std::string deck_keys_markdown() {
+  std::string s = "| key | type | unit | default | usual range | description |\n";
+  s += "| --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& k : detail::deck_keys()) {
+    std::string range = "";
+    if (k.warn_lo <= k.warn_hi) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%g – %g", k.warn_lo, k.warn_hi);
+      range = b;
+    }
+    std::string type = k.type;
+    // A '|' inside a table cell must be escaped in Markdown.
+    std::string esc;
+    for (char c : type) esc += c == '|' ? std::string("\\|") : std::string(1, c);
+    s += std::string("| `") + k.path + "` | " + esc + " | " + k.unit + " | " + k.def + " | " + range +
+         " | " + k.doc + " |\n";
+  }
+  return s;
+}
+
+}  // namespace biotill::dem
