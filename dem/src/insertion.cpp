@@ -58,13 +58,19 @@ class Grid {
 };
 
 [[noreturn]] void cannot_hold(const InsertionSpec& s, std::size_t placed, std::size_t n,
-                              const std::vector<double>& radii, const std::string& how) {
-  double vs = 0;
+                              const std::vector<double>& radii, const std::vector<InsertedSphere>& existing,
+                              const std::string& how) {
+  double vs = 0, ve = 0;
   for (double r : radii) vs += 4.0 / 3.0 * M_PI * r * r * r;
+  std::size_t ne = 0;
+  for (const auto& e : existing)
+    if (s.region.contains(e.x, 0)) ++ne, ve += 4.0 / 3.0 * M_PI * e.radius * e.radius * e.radius;
+  const double V = s.region.volume();
+  const std::string earlier =
+      ne ? " (" + fmt((vs + ve) / V) + " with the " + std::to_string(ne) + " earlier spheres in it)" : "";
   throw InputError(s.what + ": the region cannot hold the particles: placed " +
                    std::to_string(placed) + " of " + std::to_string(n) + " (" + how +
-                   "); they need a solid fraction of " + fmt(vs / s.region.volume()) +
-                   " of the region's " + fmt(s.region.volume()) +
+                   "); they need a solid fraction of " + fmt(vs / V) + earlier + " of the region's " + fmt(V) +
                    " m^3 (random placement jams near 0.3, a cubic lattice holds at most 0.52): "
                    "enlarge the region, insert fewer or use placement: lattice");
 }
@@ -182,7 +188,7 @@ std::vector<InsertedSphere> insert_spheres(const InsertionSpec& spec,
           grid.add(int(all.size() - 1), p);
           if (++k == n) break;
         }
-    if (k < n) cannot_hold(s, k, n, radii, "lattice sites of spacing " + fmt(a) + " m ran out");
+    if (k < n) cannot_hold(s, k, n, radii, existing, "lattice sites of spacing " + fmt(a) + " m ran out");
     return {all.begin() + long(existing.size()), all.end()};
   }
 
@@ -197,7 +203,7 @@ std::vector<InsertedSphere> insert_spheres(const InsertionSpec& spec,
   for (std::size_t k = 0; k < n; ++k) {
     const double r = radii[order[k]];
     if (!g.contains(g.kind == Region::Kind::box ? 0.5 * (g.lo + g.hi) : g.base + 0.5 * g.length * g.axis, r))
-      cannot_hold(s, k, n, radii, "a sphere of radius " + fmt(r) + " m does not fit");
+      cannot_hold(s, k, n, radii, existing, "a sphere of radius " + fmt(r) + " m does not fit");
     bool ok = false;
     for (long t = 0; t < s.attempts_per_particle && !ok; ++t) {
       Vec3 p;
@@ -217,7 +223,7 @@ std::vector<InsertedSphere> insert_spheres(const InsertionSpec& spec,
       ok = true;
     }
     if (!ok)
-      cannot_hold(s, k, n, radii,
+      cannot_hold(s, k, n, radii, existing,
                   std::to_string(s.attempts_per_particle) + " random tries failed for the next one");
   }
   return {all.begin() + long(existing.size()), all.end()};

@@ -14,13 +14,15 @@ double Phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 double mass(const SizeDistribution& d) {
   return Phi((d.max - d.mean) / d.sd) - Phi((d.min - d.mean) / d.sd);
 }
-// Simpson integral of f^k times the truncated normal density.
+// Simpson integral of f^k times the truncated normal density, over the
+// support clipped to mean +- 12 sd (the rest weighs < 1e-32).
 double normal_moment(const SizeDistribution& d, int k) {
-  const int n = 2000;
-  const double h = (d.max - d.min) / n, z = mass(d);
+  const int n = 4000;
+  const double a = std::max(d.min, d.mean - 12 * d.sd), b = std::min(d.max, d.mean + 12 * d.sd);
+  const double h = (b - a) / n, z = mass(d);
   double s = 0;
   for (int i = 0; i <= n; ++i) {
-    const double x = d.min + i * h;
+    const double x = a + i * h;
     const double w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
     s += w * std::pow(x, k) * phi((x - d.mean) / d.sd) / d.sd;
   }

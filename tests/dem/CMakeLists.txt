@@ -9,3 +9,11 @@ biotill_add_test(test_dem
     test_mesh.cpp
     test_determinism.cpp
   DEPS biotill_dem)
+
+biotill_add_test(test_dem_deck
+  SOURCES
+    test_size_distribution.cpp
+    test_insertion.cpp
+    test_deck.cpp
+    test_deck_docs.cpp
+  DEPS biotill_dem)
