@@ -13,6 +13,7 @@ PKGS=(
   libbenchmark-dev     # bench/
   libplplot-dev plplot-driver-cairo  # plot/: scientific plots to PNG (pngcairo)
   libcgal-dev libassimp-dev  # geometry/: mesh checks, polygon triangulation (CGAL); STL/OBJ/PLY reading (assimp)
+  libyaml-cpp-dev      # dem/: YAML simulation decks (line numbers in error messages)
 )
 missing=()
 for p in "${PKGS[@]}"; do

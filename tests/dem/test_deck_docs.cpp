@@ -41,3 +41,21 @@ TEST(DeckDocs, ExampleIsTheSampleDeck) {
   EXPECT_NE(doc.find("```yaml\n" + sample + "```\n"), std::string::npos)
       << "docs/deck.md must contain samples/dem/soil_bin_blade.yaml verbatim in a yaml block";
 }
+
+#include "biotill/dem/contact_registry.hpp"
+
+// The deck's sub-model names are exactly the engine registry's, per kind.
+TEST(DeckDocs, SubModelNamesMatchContactRegistry) {
+  const std::string md = biotill::dem::deck_keys_markdown();
+  for (const std::string kind : {"normal", "tangential", "cohesion", "rolling"}) {
+    const std::string row = "| `contacts[]." + kind + "` | ";
+    const auto b = md.find(row);
+    ASSERT_NE(b, std::string::npos) << kind;
+    const auto e = md.find(" | -", b + row.size());
+    const std::string cell = md.substr(b + row.size(), e - b - row.size());
+    std::string want;
+    for (const auto& m : biotill::dem::contact_submodels())
+      if (m.kind == kind) want += (want.empty() ? "" : " \\| ") + m.name;
+    EXPECT_EQ(cell, want) << kind;
+  }
+}
