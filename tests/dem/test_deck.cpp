@@ -278,6 +278,13 @@ TEST(Deck, ClumpsParseButAreNotBuiltYet) {
              "give radius (a sphere) or spheres (a clump), not both");
 }
 
+TEST(Deck, KeysOfAnotherVariantAreErrors) {
+  EXPECT_HAS(error_of(replaced(kBase, "material: steel\n", "material: steel\n    normal: [0, 0, 1]\n")),
+             "t.yaml:32: key 'walls[0].normal': does not apply to type 'box'");
+  EXPECT_HAS(error_of(replaced(kBase, "max: [0.1, 0.1, 0.1]}", "max: [0.1, 0.1, 0.1], radius: 0.1}")),
+             "key 'insertions[0].region.radius': does not apply to type 'box'");
+}
+
 TEST(Deck, MissingFileAndRequiredKeys) {
   EXPECT_THROW(load_deck((dir() / "none.yaml").string()), biotill::InputError);
   EXPECT_HAS(error_of(replaced(kBase, "duration: 0.01\n", "")), "key 'duration': missing (required)");

@@ -3,6 +3,7 @@
 // step resolved in time_step.cpp.
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <set>
 #include <sstream>
 
@@ -37,6 +38,14 @@ std::string material_ref(const Reader& r, const YAML::Node& map, const Where& w,
     r.fail(map["material"], w.key("material"),
            "material '" + m + "' is not defined in materials (defined: " + defined_materials(d) + ")");
   return m;
+}
+
+// Keys that belong to another variant (a box wall's 'normal') are errors, not
+// silently ignored.
+void only_for(const Reader& r, const YAML::Node& n, const Where& w, const std::string& type,
+              std::initializer_list<const char*> keys) {
+  for (const char* k : keys)
+    if (n[k]) r.fail(n[k], w.key(k), std::string("does not apply to type '") + type + "'");
 }
 
 void parse_materials(const Reader& r, const YAML::Node& root, Deck& d) {
@@ -202,10 +211,12 @@ void parse_insertions(const Reader& r, const YAML::Node& root, Deck& d) {
       if (!g[k]) r.fail(g, wg.key(k), std::string("missing (required for a ") + type + ")");
     };
     if (type == "box") {
+      only_for(r, g, wg, type, {"base", "axis", "radius", "length"});
       need("min");
       need("max");
       ins.region = Region::box(r.vec3(g, wg, "min"), r.vec3(g, wg, "max"));
     } else {
+      only_for(r, g, wg, type, {"min", "max"});
       need("base");
       need("radius");
       need("length");
@@ -252,6 +263,7 @@ void parse_walls(const Reader& r, const YAML::Node& root, Deck& d) {
     };
     if (type == "box") {
       wall.kind = DeckWall::Kind::box;
+      only_for(r, n, w, type, {"point", "normal", "velocity"});
       need("min");
       need("max");
       wall.lo = r.vec3(n, w, "min");
@@ -259,6 +271,7 @@ void parse_walls(const Reader& r, const YAML::Node& root, Deck& d) {
       if (!(wall.lo.x < wall.hi.x && wall.lo.y < wall.hi.y && wall.lo.z < wall.hi.z))
         r.fail(n, w, "box needs min < max on every axis");
     } else {
+      only_for(r, n, w, type, {"min", "max"});
       need("point");
       need("normal");
       wall.point = r.vec3(n, w, "point");
