@@ -57,14 +57,18 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
   return s;
 }
 
-// Folder for mesh files, next to the deck name used in messages.
+// Folder for mesh files, next to the deck name used in messages; removed at exit.
+struct TempDir {
+  fs::path p = fs::temp_directory_path() / ("biotill_deck_test_" + std::to_string(::getpid()));
+  TempDir() { fs::create_directories(p); }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(p, ec);
+  }
+};
 fs::path dir() {
-  static const fs::path d = [] {
-    auto p = fs::temp_directory_path() / ("biotill_deck_test_" + std::to_string(::getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
+  static const TempDir d;
+  return d.p;
 }
 std::string deck_name() { return (dir() / "t.yaml").string(); }
 void write(const std::string& name, const std::string& text) { std::ofstream(dir() / name) << text; }
@@ -126,6 +130,14 @@ TEST(Deck, SampleDeckLoadsAndBuilds) {
   EXPECT_EQ(sim->num_meshes(), 1u);
   EXPECT_EQ(sim->dt(), d.dt_s);
   EXPECT_EQ(sim->threads(), 2);
+  // It runs: 50 steps of settling under gravity keep every particle in the bin.
+  sim->set_threads(1);  // OpenMP threads spin on a shared 2-core test machine
+  sim->run(50);
+  EXPECT_NEAR(sim->time(), 50 * d.dt_s, 1e-15);
+  for (const auto& x : sim->particles().x) {
+    EXPECT_GT(x.z, 0.0);
+    EXPECT_LT(x.z, 0.1);
+  }
 }
 
 TEST(Deck, SameSeedSameParticlesOtherSeedDifferent) {
