@@ -9,8 +9,20 @@ biotill_add_library(dem
     src/neighbor_list.cpp
     src/walls.cpp
     src/mesh_wall.cpp
+    src/triangle_bins.cpp
     src/integrator.cpp
+    src/clump.cpp
+    src/clump_bodies.cpp
     src/simulation.cpp
+    src/simulation_bonds.cpp
+    src/simulation_mesh.cpp
+    src/mesh_loads.cpp
+    src/mesh_topology.cpp
+    src/archard.cpp
+    src/simulation_state.cpp
+    src/mesh_wall_state.cpp
+    src/run.cpp
+    src/vtk.cpp
     src/size_distribution.cpp
     src/insertion.cpp
     src/deck/keys.cpp
@@ -19,6 +31,6 @@ biotill_add_library(dem
     src/deck/time_step.cpp
     src/deck/mesh_load.cpp
     src/deck/build.cpp
-  DEPS biotill_common biotill_geometry OpenMP::OpenMP_CXX)
+  DEPS biotill_common biotill_geometry Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # yaml-cpp only in src/deck/ (decks); not exposed by any public header.
 target_link_libraries(biotill_dem PRIVATE yaml-cpp)
