@@ -19,10 +19,6 @@ biotill_add_library(dem
     src/mesh_loads.cpp
     src/mesh_topology.cpp
     src/archard.cpp
-    src/simulation_state.cpp
-    src/mesh_wall_state.cpp
-    src/run.cpp
-    src/vtk.cpp
     src/size_distribution.cpp
     src/insertion.cpp
     src/deck/keys.cpp
@@ -31,6 +27,6 @@ biotill_add_library(dem
     src/deck/time_step.cpp
     src/deck/mesh_load.cpp
     src/deck/build.cpp
-  DEPS biotill_common biotill_geometry Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+  DEPS biotill_common biotill_geometry Eigen3::Eigen OpenMP::OpenMP_CXX)
 # yaml-cpp only in src/deck/ (decks); not exposed by any public header.
 target_link_libraries(biotill_dem PRIVATE yaml-cpp)

@@ -142,16 +142,19 @@ std::vector<double> sample_radii(const InsertionSpec& s) {
     for (long i = 0; i < s.count; ++i) r.push_back(s.nominal_radius * sample(s.size, rng));
     return r;
   }
-  if (!(s.target_mass > 0 && s.density > 0))
+  if (!(s.target_mass > 0 && (s.density > 0 || s.nominal_mass > 0)))
     throw InputError(s.what + ": give a particle count > 0, or a target mass > 0 with a density");
-  const double mean_m = s.density * 4.0 / 3.0 * M_PI * std::pow(s.nominal_radius, 3) *
-                        mean_cube_factor(s.size);
+  // Mass at factor f: m1 f^3 (solid sphere: m1 = rho 4/3 pi r^3).
+  const double m1 = s.nominal_mass > 0 ? s.nominal_mass
+                                       : s.density * 4.0 / 3.0 * M_PI * std::pow(s.nominal_radius, 3);
+  const double mean_m = m1 * mean_cube_factor(s.size);
   if (s.target_mass / mean_m > 1e8)
     throw InputError(s.what + ": target mass " + fmt(s.target_mass) + " kg needs about " +
                      fmt(s.target_mass / mean_m) + " particles (limit 1e8)");
   for (double m = 0; m < s.target_mass;) {
-    r.push_back(s.nominal_radius * sample(s.size, rng));
-    m += s.density * 4.0 / 3.0 * M_PI * std::pow(r.back(), 3);
+    const double f = sample(s.size, rng);
+    r.push_back(s.nominal_radius * f);
+    m += m1 * f * f * f;
   }
   return r;
 }

@@ -271,23 +271,54 @@ TEST(Deck, MeshFileMissingUnreadableOpenNonManifold) {
   EXPECT_NEAR(m.meshes[0].vertices[1].x, 11.0, 1e-12);
 }
 
-TEST(Deck, ClumpsParseButAreNotBuiltYet) {
+TEST(Deck, ClumpsAreInsertedWithoutOverlap) {
   const std::string clump =
       "  - name: clod\n    material: soil\n    spheres:\n      - {offset: [0, 0, 0], radius: 0.004}\n"
       "      - {offset: [0.004, 0, 0], radius: 0.003}\n";
-  const Deck d = parse_deck(replaced(kBase, "insertions:\n", clump + "insertions:\n"), deck_name());
+  const std::string ins =
+      "  - template: clod\n    region: {type: box, min: [0, 0, 0.1], max: [0.1, 0.1, 0.19]}\n    count: 150\n";
+  const std::string text = replaced(replaced(kBase, "insertions:\n", clump + "insertions:\n"), "walls:\n", ins + "walls:\n");
+  const Deck d = parse_deck(text, deck_name());
   ASSERT_EQ(d.templates.size(), 2u);
   EXPECT_TRUE(d.templates[1].is_clump());
   EXPECT_DOUBLE_EQ(d.templates[1].bounding_radius(), 0.007);
   EXPECT_DOUBLE_EQ(d.templates[1].smallest_radius(), 0.003);
-  try {
-    build_simulation(d);
-    FAIL();
-  } catch (const biotill::InputError& e) {
-    EXPECT_HAS(std::string(e.what()), "the deck uses clumps (templates[1].spheres, template 'clod')");
+  // The Rayleigh time is that of the smallest sphere: the 3 mm clump member (< 0.95 x 4 mm).
+  EXPECT_DOUBLE_EQ(d.rayleigh_time_s, rayleigh_time(0.003, 2600, 2 * 1.82e6 * 1.37, 0.37));
+  const auto sim = build_simulation(d);
+  const auto sim2 = build_simulation(d);
+  ASSERT_EQ(sim->clumps().size(), 150u);
+  const auto& p = sim->particles();
+  ASSERT_EQ(p.size(), 200u + 2 * 150u);
+  double min_gap = 1e9;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(p.x[i].x, sim2->particles().x[i].x);  // same seed, same clumps
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      if (p.body[i] < 0 || p.body[i] != p.body[j])
+        min_gap = std::min(min_gap, norm(p.x[i] - p.x[j]) - p.radius[i] - p.radius[j]);
+    // Members stay inside the region (+ bounding sphere), free spheres in theirs.
+    if (p.body[i] >= 0) EXPECT_GE(p.x[i].z - p.radius[i], 0.1 - 1e-12);
   }
+  EXPECT_GE(min_gap, 0.0);
+  EXPECT_HAS(error_of(replaced(text, "radius: 0.003}\n", "radius: 0.003}\n    size: {distribution: uniform, min: 0.9, max: 1.1}\n")),
+             "key 'templates[1].size': clump templates take no size distribution");
   EXPECT_HAS(error_of(replaced(kBase, "radius: 0.004\n", "radius: 0.004\n    spheres: [{radius: 0.001}]\n")),
              "give radius (a sphere) or spheres (a clump), not both");
+}
+
+TEST(Deck, ClumpMassTargetUsesTheUnionMass) {
+  const std::string clump =
+      "  - name: clod\n    material: soil\n    spheres:\n      - {offset: [0, 0, 0], radius: 0.004}\n"
+      "      - {offset: [0.004, 0, 0], radius: 0.003}\n";
+  std::string text = replaced(kBase, "insertions:\n", clump + "insertions:\n");
+  text = replaced(replaced(text, "template: s8", "template: clod"), "count: 200", "mass: 0.1");
+  const auto sim = build_simulation(parse_deck(text, deck_name()));
+  const double m1 = sim->clump_template(0).mass;
+  // Overlapping spheres: the union is lighter than the two spheres summed.
+  EXPECT_LT(m1, 2600 * 4.0 / 3.0 * M_PI * (std::pow(0.004, 3) + std::pow(0.003, 3)));
+  const double n = double(sim->clumps().size());
+  EXPECT_GE(n * m1, 0.1);
+  EXPECT_LT((n - 1) * m1, 0.1);
 }
 
 TEST(Deck, KeysOfAnotherVariantAreErrors) {

@@ -1,17 +1,22 @@
 // Deck -> Simulation: contact table, walls, moving meshes and the seeded
-// particle insertions, in deck order.
+// particle insertions (spheres and multi-sphere clumps), in deck order.
 #include "biotill/common/error.hpp"
 #include "biotill/dem/deck.hpp"
+#include "biotill/dem/clump.hpp"
 #include "biotill/dem/rng.hpp"
 
 namespace biotill::dem {
 
-std::unique_ptr<Simulation> build_simulation(const Deck& d) {
-  for (std::size_t i = 0; i < d.templates.size(); ++i)
-    if (d.templates[i].is_clump())
-      throw InputError(d.path + ": the deck uses clumps (templates[" + std::to_string(i) + "].spheres, template '" +
-                       d.templates[i].name + "'); this engine builds single spheres only (templates[].radius)");
+namespace {
+// Uniformly random orientation (Shoemake 1992, three uniform draws).
+Quat random_orientation(Rng& rng) {
+  const double u1 = rng.uniform(), u2 = 2 * M_PI * rng.uniform(), u3 = 2 * M_PI * rng.uniform();
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return {a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)};
+}
+}  // namespace
 
+std::unique_ptr<Simulation> build_simulation(const Deck& d) {
   ContactTable table(d.materials, ContactModelSpec{});
   for (const auto& c : d.contacts) table.set(d.material_index(c.material_a), d.material_index(c.material_b), c.spec);
   SimulationConfig cfg;
@@ -42,15 +47,35 @@ std::unique_ptr<Simulation> build_simulation(const Deck& d) {
     sim->add_mesh(std::move(mw));
   }
 
+  // Clump templates: registered once (mass properties of the sphere union).
+  std::vector<int> clump_index(d.templates.size(), -1);
+  for (std::size_t i = 0; i < d.templates.size(); ++i) {
+    const DeckTemplate& t = d.templates[i];
+    if (!t.is_clump()) continue;
+    ClumpTemplate ct;
+    ct.name = t.name;
+    ct.material = d.material_index(t.material);
+    for (const auto& s : t.spheres) ct.spheres.push_back({s.offset, s.radius});
+    clump_index[i] = sim->add_clump_template(ct);
+  }
+
   std::vector<InsertedSphere> placed;
   for (std::size_t k = 0; k < d.insertions.size(); ++k) {
     const DeckInsertion& ins = d.insertions[k];
     const DeckTemplate& t = d.template_named(ins.template_name);
+    const int ti = int(&t - d.templates.data());
     const int mat = d.material_index(t.material);
     InsertionSpec s;
     s.region = ins.region;
     s.size = t.size;
     s.nominal_radius = t.radius;
+    if (t.is_clump()) {
+      // A clump is placed as its bounding sphere about the centre of mass,
+      // so no two clumps can overlap whatever their orientations.
+      const ClumpProperties& cp = sim->clump_template(clump_index[ti]);
+      s.nominal_radius = cp.bounding_radius;
+      s.nominal_mass = cp.mass;
+    }
     s.count = ins.count;
     s.target_mass = ins.bulk_density > 0 ? ins.bulk_density * ins.region.volume() : ins.mass;
     s.density = d.materials[mat].density;
@@ -59,7 +84,12 @@ std::unique_ptr<Simulation> build_simulation(const Deck& d) {
     s.seed = mix_seed(d.seed, k);
     s.what = d.path + ": insertions[" + std::to_string(k) + "]";
     const auto out = insert_spheres(s, placed);
-    for (const auto& p : out) sim->add_sphere(p.x, p.radius, mat, ins.velocity);
+    if (t.is_clump()) {
+      Rng orient(mix_seed(d.seed, 1000003 + k));  // a stream apart from sizes and positions
+      for (const auto& p : out) sim->add_clump(clump_index[ti], p.x, random_orientation(orient), ins.velocity);
+    } else {
+      for (const auto& p : out) sim->add_sphere(p.x, p.radius, mat, ins.velocity);
+    }
     placed.insert(placed.end(), out.begin(), out.end());
   }
   return sim;

@@ -174,6 +174,9 @@ void parse_templates(const Reader& r, const YAML::Node& root, Deck& d) {
         if (!z["min"]) t.size.min = std::max(1e-3, t.size.mean - 3 * t.size.sd);
         if (!z["max"]) t.size.max = t.size.mean + 3 * t.size.sd;
       }
+      if (t.is_clump() && t.size.kind != SizeDistribution::Kind::constant)
+        r.fail(z, wz, "clump templates take no size distribution (their size is that of their spheres); "
+                      "use distribution: constant or single spheres");
       try {
         validate(t.size, "size distribution");
       } catch (const InputError& e) {

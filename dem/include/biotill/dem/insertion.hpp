@@ -48,6 +48,9 @@ struct InsertionSpec {
   long count = 0;
   double target_mass = 0;     ///< kg
   double density = 0;         ///< kg/m^3 of the particle solid (for target_mass)
+  /// kg of one particle at factor 1 when it is not a solid sphere of
+  /// nominal_radius (a clump inserted as its bounding sphere); 0 = solid sphere.
+  double nominal_mass = 0;
   enum class Placement { random, lattice };
   Placement placement = Placement::random;
   long attempts_per_particle = 1000;  ///< random: tries before giving up
