@@ -71,7 +71,7 @@ class Grid {
   throw InputError(s.what + ": the region cannot hold the particles: placed " +
                    std::to_string(placed) + " of " + std::to_string(n) + " (" + how +
                    "); they need a solid fraction of " + fmt(vs / V) + earlier + " of the region's " + fmt(V) +
-                   " m^3 (random placement jams near 0.3, a cubic lattice holds at most 0.52): "
+                   " m^3 (random sequential placement jams below 0.38, a cubic lattice holds at most 0.52): "
                    "enlarge the region, insert fewer or use placement: lattice");
 }
 }  // namespace
