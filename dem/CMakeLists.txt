@@ -31,4 +31,14 @@ biotill_add_library(dem
     src/validation/incline.cpp
     src/validation/energy.cpp
     src/validation/clumps.cpp
-  DEPS biotill_common Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+    src/size_distribution.cpp
+    src/insertion.cpp
+    src/deck/keys.cpp
+    src/deck/yaml_reader.cpp
+    src/deck/parse.cpp
+    src/deck/time_step.cpp
+    src/deck/mesh_load.cpp
+    src/deck/build.cpp
+  DEPS biotill_common biotill_geometry Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+# yaml-cpp only in src/deck/ (decks); not exposed by any public header.
+target_link_libraries(biotill_dem PRIVATE yaml-cpp)

@@ -145,6 +145,9 @@ class Driver {
       ts_.flush();
       if (!ts_) throw IoError(fmt::format("writing '{}' failed (disk full?)", (dir_ / "timeseries.csv").string()));
     }
+    if (o_.checkpoint_on_stop && sim_.steps_done() < total_ &&
+        !(k_ck_ > 0 && sim_.steps_done() % k_ck_ == 0))
+      checkpoint();
     const auto now = std::chrono::steady_clock::now();
     report(now);
     s.end_step = sim_.steps_done();

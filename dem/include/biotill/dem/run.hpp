@@ -31,6 +31,9 @@ struct RunOptions {
   std::function<void(const RunProgress&)> progress;  ///< about once per progress_interval_s and at the end
   double progress_interval_s = 1.0;                  ///< wall s
   long max_steps = -1;  ///< stop after this many steps of this call (-1: none); outputs stay resumable
+  /// When a max_steps stop ends the call before the end time, write a
+  /// checkpoint there (a planned pause); off, the stop behaves like a kill.
+  bool checkpoint_on_stop = false;
   /// Domain box (m); unused unless lo < hi on every axis. More than
   /// max_escaped_fraction of the particles outside it is a divergence.
   Vec3 domain_lo, domain_hi;

@@ -1,10 +1,10 @@
 // biotill sim DECK.yaml --out DIR [--resume] [--threads N]: runs a DEM deck
 // (biotill/dem/deck.hpp) with the run driver (biotill/dem/run.hpp) and
 // writes timeseries.csv, VTK snapshots, checkpoints and summary.json into DIR.
-// NOTE for the merge: this file is named .in so that the CLI glob skips it
-// until dem/deck.hpp exists; rename it to cmd_sim.cpp then.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -17,10 +17,38 @@ namespace biotill::cli {
 
 namespace {
 
+// Divergence box: everything the deck places (box walls, insertion regions,
+// meshes), grown by a quarter of its diagonal on every side.
+void domain_of(const dem::Deck& d, dem::Vec3& lo, dem::Vec3& hi) {
+  lo = {1e300, 1e300, 1e300};
+  hi = {-1e300, -1e300, -1e300};
+  auto grow = [&](dem::Vec3 a, dem::Vec3 b) {
+    lo = {std::min(lo.x, a.x), std::min(lo.y, a.y), std::min(lo.z, a.z)};
+    hi = {std::max(hi.x, b.x), std::max(hi.y, b.y), std::max(hi.z, b.z)};
+  };
+  for (const auto& w : d.walls)
+    if (w.kind == dem::DeckWall::Kind::box) grow(w.lo, w.hi);
+  for (const auto& ins : d.insertions) {
+    dem::Vec3 a, b;
+    ins.region.bounds(a, b);
+    grow(a, b);
+  }
+  for (const auto& m : d.meshes)
+    for (const auto& v : m.vertices) grow(v, v);
+  if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) {
+    lo = hi = {};
+    return;
+  }
+  const double pad = 0.25 * dem::norm(hi - lo);
+  lo = lo - dem::Vec3{pad, pad, pad};
+  hi = hi + dem::Vec3{pad, pad, pad};
+}
+
 struct SimArgs {
   std::string deck, out;
   bool resume = false;
   int threads = 0;
+  long steps = -1;
 };
 
 Runner setup_sim(CLI::App& sub) {
@@ -32,6 +60,10 @@ Runner setup_sim(CLI::App& sub) {
                "Continue from the last checkpoint in --out (same deck and output intervals as the first run)");
   sub.add_option("--threads", a->threads, "OpenMP threads (0: the deck's 'threads'); results do not depend on it")
       ->check(CLI::NonNegativeNumber);
+  sub.add_option("--steps", a->steps,
+                 "Pause after this many steps of this call (-1: run to the deck's duration), writing a checkpoint "
+                 "there; continue with --resume")
+      ->check(CLI::Range(-1L, 1L << 50));
   return [a]() -> int {
     const dem::Deck deck = dem::load_deck(a->deck);
     for (const auto& w : deck.warnings) warn(w);
@@ -45,7 +77,19 @@ Runner setup_sim(CLI::App& sub) {
     o.checkpoint_interval_s = deck.outputs.checkpoint_interval_s;
     o.out_dir = a->out;
     o.resume = a->resume;
+    o.max_steps = a->steps;
+    o.checkpoint_on_stop = true;  // --steps is a planned pause: resumable
     o.progress = [](const dem::RunProgress& p) { info(dem::progress_line(p)); };
+    domain_of(deck, o.domain_lo, o.domain_hi);
+    for (const auto& m : deck.meshes) o.mesh_names.push_back(std::filesystem::path(m.file).stem().string());
+    // A mesh that jumps a good part of a particle per step misses contacts.
+    if (sim->num_meshes() > 0 && sim->particles().size() > 0) {
+      const double travel = sim->max_mesh_travel_per_step(), rmin = sim->min_radius();
+      if (travel > 0.1 * rmin)
+        warn(fmt::format("{}: a mesh moves up to {:.3g} m per step, {:.0f} % of the smallest particle radius "
+                         "({:.3g} m); reduce dt (keys 'time_step.dt' or 'time_step.rayleigh_fraction') below {:.3g} s",
+                         deck.path, travel, 100 * travel / rmin, rmin, sim->dt() * 0.1 * rmin / travel));
+    }
     info(fmt::format("{}: {} particles, dt = {:.3g} s, {} steps to t = {:.6g} s, {} threads{}", deck.path,
                      sim->particles().size(), sim->dt(), std::llround(deck.duration_s / sim->dt()),
                      deck.duration_s, sim->threads(), a->resume ? ", resuming" : ""));
