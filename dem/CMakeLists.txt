@@ -11,4 +11,6 @@ biotill_add_library(dem
     src/mesh_wall.cpp
     src/integrator.cpp
     src/simulation.cpp
+    src/heap_angle.cpp
+    src/repose_case.cpp
   DEPS biotill_common OpenMP::OpenMP_CXX)
