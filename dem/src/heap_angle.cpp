@@ -64,6 +64,8 @@ HeapAngle heap_angle(const std::vector<Vec3>& x, const std::vector<double>& radi
   rmean /= double(n);
   out.axis_x = opt.use_axis ? opt.axis_x : cx / double(n);
   out.axis_y = opt.use_axis ? opt.axis_y : cy / double(n);
+  // One diameter: narrower bins often hold only a grain sunk below a loose
+  // surface (on real heaps they lower the angle and R^2).
   const double w = opt.bin_width > 0 ? opt.bin_width : 2 * rmean;
   const double hmin = opt.min_height > 0 ? opt.min_height : 4 * rmean;
 

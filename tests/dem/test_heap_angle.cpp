@@ -41,7 +41,7 @@ void cone(double theta, double R, double z0, double cx, double cy, std::vector<V
 class HeapAngleCone : public ::testing::TestWithParam<double> {};
 
 TEST_P(HeapAngleCone, RecoversAngleWithinOneDegree) {
-  const double deg = GetParam(), th = deg * M_PI / 180, R = 30 * d, z0 = 0.01;
+  const double deg = GetParam(), th = deg * M_PI / 180, R = 40 * d, z0 = 0.01;
   std::vector<Vec3> x;
   std::vector<double> rad;
   cone(th, R, z0, 0.003, -0.002, x, rad);

@@ -17,6 +17,7 @@ HeapCase small_case(double mu, double mur) {
   HeapCase c;
   c.n = 500;
   c.column_radius = 0.015;
+  c.solid_fraction = 0.3;
   c.settle_time = 0.2;
   c.lift_speed = 0.2;
   c.duration = 0.8;
