@@ -38,36 +38,32 @@ void print(const nlohmann::json& j, bool json) {
 Runner setup_dem_heap(CLI::App& sub) {
   auto a = std::make_shared<HeapArgs>();
   dem::HeapCase& c = a->c;
-  sub.add_option("--n", c.n, "Number of spheres")->capture_default_str();
-  sub.add_option("--radius", c.radius, "Mean sphere radius, m")->capture_default_str();
-  sub.add_option("--radius-spread", c.radius_spread, "Radii uniform in r(1 +- spread), -")->capture_default_str();
-  sub.add_option("--density", c.particle.density, "Sphere density, kg/m^3")->capture_default_str();
-  sub.add_option("--youngs", c.particle.youngs_modulus, "Young's modulus of spheres and floor, Pa")
-      ->capture_default_str();
-  sub.add_option("--poisson", c.particle.poisson_ratio, "Poisson ratio of spheres and floor, -")
-      ->capture_default_str();
-  sub.add_option("--restitution", c.restitution, "Restitution coefficient (all pairs), -")->capture_default_str();
-  sub.add_option("--friction", c.friction, "Sliding friction sphere-sphere, -")->capture_default_str();
-  sub.add_option("--rolling-friction", c.rolling_friction, "epsd2 rolling friction sphere-sphere, -")
-      ->capture_default_str();
-  sub.add_option("--floor-friction", c.floor_friction, "Sliding friction sphere-floor, -")->capture_default_str();
-  sub.add_option("--floor-rolling-friction", c.floor_rolling_friction, "epsd2 rolling friction sphere-floor, -")
-      ->capture_default_str();
-  sub.add_option("--cohesion", c.cohesion, "sjkr cohesion energy density (0 = off), J/m^3")->capture_default_str();
-  sub.add_option("--column-radius", c.column_radius, "Radius of the initial column, m")->capture_default_str();
-  sub.add_option("--solid-fraction", c.solid_fraction, "Solid fraction of the initial column, -")
-      ->capture_default_str();
-  sub.add_option("--dt-fraction", c.dt_fraction, "Time step as a fraction of the Rayleigh time, -")
-      ->capture_default_str();
-  sub.add_option("--duration", c.duration, "Simulated time, s")->capture_default_str();
-  sub.add_option("--seed", c.seed, "Seed of the initial positions")->capture_default_str();
-  sub.add_option("--threads", c.threads, "Engine threads")->capture_default_str();
+  sub.add_option("--n", c.n, "Number of spheres");
+  sub.add_option("--radius", c.radius, "Mean sphere radius, m");
+  sub.add_option("--radius-spread", c.radius_spread, "Radii uniform in r(1 +- spread), -");
+  sub.add_option("--density", c.particle.density, "Sphere density, kg/m^3");
+  sub.add_option("--youngs", c.particle.youngs_modulus, "Young's modulus of spheres and floor, Pa");
+  sub.add_option("--poisson", c.particle.poisson_ratio, "Poisson ratio of spheres and floor, -");
+  sub.add_option("--restitution", c.restitution, "Restitution coefficient (all pairs), -");
+  sub.add_option("--friction", c.friction, "Sliding friction sphere-sphere, -");
+  sub.add_option("--rolling-friction", c.rolling_friction, "epsd2 rolling friction sphere-sphere, -");
+  sub.add_option("--floor-friction", c.floor_friction, "Sliding friction sphere-floor, -");
+  sub.add_option("--floor-rolling-friction", c.floor_rolling_friction, "epsd2 rolling friction sphere-floor, -");
+  sub.add_option("--wall-friction", c.wall_friction, "Sliding friction sphere-cylinder, -");
+  sub.add_option("--wall-rolling-friction", c.wall_rolling_friction, "epsd2 rolling friction sphere-cylinder, -");
+  sub.add_option("--settle-time", c.settle_time, "Settling time before the lift, s");
+  sub.add_option("--lift-speed", c.lift_speed, "Cylinder lift speed, m/s");
+  sub.add_option("--cohesion", c.cohesion, "sjkr cohesion energy density (0 = off), J/m^3");
+  sub.add_option("--column-radius", c.column_radius, "Radius of the initial column, m");
+  sub.add_option("--solid-fraction", c.solid_fraction, "Solid fraction of the initial column, -");
+  sub.add_option("--dt-fraction", c.dt_fraction, "Time step as a fraction of the Rayleigh time, -");
+  sub.add_option("--duration", c.duration, "Simulated time, s");
+  sub.add_option("--seed", c.seed, "Seed of the initial positions");
+  sub.add_option("--threads", c.threads, "Engine threads");
   sub.add_option("--liggghts-dir", a->liggghts_dir,
-                 "Write the same case as a LIGGGHTS deck (in.heap, heap.data) into this folder and exit")
-      ->capture_default_str();
+                 "Write the same case as a LIGGGHTS deck (in.heap, heap.data, cylinder.stl) into this folder and exit");
   sub.add_option("--from-dump", a->from_dump,
-                 "Measure the angle of the last snapshot of this LIGGGHTS dump (floor z = 0) and exit")
-      ->capture_default_str();
+                 "Measure the angle of the last snapshot of this LIGGGHTS dump (floor z = 0) and exit");
   sub.add_flag("--json", a->json, "Print the result as JSON");
   return [a]() -> int {
     dem::HeapCase c = a->c;
@@ -92,6 +88,7 @@ Runner setup_dem_heap(CLI::App& sub) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     nlohmann::json j = angle_json(r.angle);
     j["kinetic_energy_J"] = r.kinetic_energy;
+    j["translational_ke_J"] = r.translational_ke;
     j["ke_per_weight_diameter"] = r.ke_per_weight;
     j["dt_s"] = r.dt;
     j["steps"] = r.steps;
