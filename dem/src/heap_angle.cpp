@@ -87,9 +87,15 @@ HeapAngle heap_angle(const std::vector<Vec3>& x, const std::vector<double>& radi
     }
   }
   // Step 3: heap = bins contiguous from the axis with a surface >= hmin.
+  // Empty bins (possible near the axis, where bins are small) neither end
+  // nor extend the heap.
   std::size_t last = 0;
-  while (last < nb && top[last] >= hmin) ++last;
-  if (last == 0) throw NumericalError("heap_angle: no heap (the central bin is below " + std::to_string(hmin) + " m)");
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (top[b] <= -1e300) continue;
+    if (top[b] < hmin) break;
+    last = b + 1;
+  }
+  if (last == 0) throw NumericalError("heap_angle: no heap (the central bins are below " + std::to_string(hmin) + " m)");
   for (std::size_t b = 0; b < std::min(nb, last + 1); ++b) {
     if (top[b] <= -1e300) continue;
     out.profile_rho.push_back(top_rho[b]);

@@ -75,3 +75,18 @@ TEST(HeapAngle, FlatLayerIsNoHeap) {
     }
   EXPECT_THROW(heap_angle(x, rad, 0), biotill::NumericalError);
 }
+
+TEST(HeapAngle, EmptyCentralBinDoesNotStopTheHeap) {
+  std::vector<Vec3> x, xs;
+  std::vector<double> rad, rs;
+  cone(30 * M_PI / 180, 40 * d, 0.0, 0.0, 0.0, x, rad);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (std::hypot(x[i].x, x[i].y) > 1.2 * d) {  // hollow axis: bin 0 empty
+      xs.push_back(x[i]);
+      rs.push_back(rad[i]);
+    }
+  HeapAngleOptions o;
+  o.use_axis = true;  // the centroid of the hollow cone is still the axis
+  const HeapAngle h = heap_angle(xs, rs, 0.0, o);
+  EXPECT_NEAR(h.angle * 180 / M_PI, 30.0, 1.0);
+}

@@ -13,7 +13,7 @@
 //     of the free surface;
 //  3. the heap extends, contiguously from the axis, over the bins whose
 //     surface is at least `min_height` (default two mean diameters) above the
-//     floor; stray particles outside do not count;
+//     floor (empty bins are skipped); stray particles outside do not count;
 //  4. least-squares line h = a rho + b through the surface points with
 //     lo R <= rho <= hi R (default 20 % .. 80 %); R is then replaced by the
 //     toe of that line (h = 0 at rho = -b/a) and the fit repeated until R
