@@ -25,3 +25,8 @@ bench: build
 
 clean:
 	rm -rf $(BUILD)
+
+# Optional: angle of repose vs LIGGGHTS 3.8 (needs `apt-get install liggghts`; not part of `test`).
+.PHONY: liggghts-compare
+liggghts-compare: build
+	bash scripts/repose_vs_liggghts.sh $(BUILD) $(BUILD)/repose_vs_liggghts
