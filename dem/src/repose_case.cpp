@@ -294,17 +294,23 @@ DumpFrame read_liggghts_dump(const std::filesystem::path& file) {
   auto fail = [&](const std::string& what) {
     throw InputError(file.string() + ":" + std::to_string(ln) + ": " + what);
   };
+  auto to_count = [&](const std::string& t) {
+    std::istringstream r(t);
+    long v = -1;
+    if (!(r >> v) || v < 0) fail("expected a non-negative integer, got '" + t + "'");
+    return v;
+  };
   while (std::getline(f, line)) {
     ++ln;
     if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
       if (!std::getline(f, line)) fail("missing timestep");
       ++ln;
       cur = DumpFrame{};
-      cur.step = std::stol(line);
+      cur.step = to_count(line);
     } else if (line.rfind("ITEM: NUMBER OF ATOMS", 0) == 0) {
       if (!std::getline(f, line)) fail("missing atom count");
       ++ln;
-      natoms = std::stoul(line);
+      natoms = std::size_t(to_count(line));
     } else if (line.rfind("ITEM: ATOMS", 0) == 0) {
       std::istringstream h(line.substr(11));
       std::unordered_map<std::string, int> col;

@@ -142,6 +142,10 @@ TEST(DemRepose, ReadsTheLastDumpSnapshot) {
   bad << "ITEM: TIMESTEP\n1\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y\n1 0 0\n";
   bad.close();
   EXPECT_THROW(read_liggghts_dump(dir / "bad.dump"), biotill::InputError);
+  std::ofstream bad2(dir / "bad2.dump");
+  bad2 << "ITEM: TIMESTEP\nxyz\n";
+  bad2.close();
+  EXPECT_THROW(read_liggghts_dump(dir / "bad2.dump"), biotill::InputError);
   EXPECT_THROW(read_liggghts_dump(dir / "missing.dump"), biotill::IoError);
   std::filesystem::remove_all(dir);
 }
