@@ -45,7 +45,7 @@ struct HeapCase {
   int cylinder_segments = 48;    ///< facets around the cylinder
   double settle_time = 0.3;      ///< s before the lift starts
   double lift_speed = 0.15;      ///< m/s
-  double dt_fraction = 0.2;      ///< dt = fraction * Rayleigh time of the smallest sphere (§8)
+  double dt_fraction = 0.2;      ///< dt = fraction * Rayleigh time of r (1 - spread), the smallest radius (§8)
   double duration = 1.5;         ///< s, total simulated time in both codes (>= settle + lift)
   std::uint64_t seed = 1;
   int threads = 1;
