@@ -23,3 +23,9 @@ biotill_add_test(test_dem_deck
     test_deck.cpp
     test_deck_docs.cpp
   DEPS biotill_dem)
+# Angle of repose: the heap-profile analysis and the poured-heap case.
+biotill_add_test(test_dem_repose
+  SOURCES
+    test_heap_angle.cpp
+    test_repose.cpp
+  DEPS biotill_dem)
