@@ -14,7 +14,6 @@ biotill_add_library(dem
     src/clump.cpp
     src/clump_bodies.cpp
     src/simulation.cpp
-<<<<<<< HEAD
     src/simulation_bonds.cpp
     src/simulation_mesh.cpp
     src/mesh_loads.cpp
@@ -40,11 +39,8 @@ biotill_add_library(dem
     src/deck/time_step.cpp
     src/deck/mesh_load.cpp
     src/deck/build.cpp
+    src/heap_angle.cpp
+    src/repose_case.cpp
   DEPS biotill_common biotill_geometry Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # yaml-cpp only in src/deck/ (decks); not exposed by any public header.
 target_link_libraries(biotill_dem PRIVATE yaml-cpp)
-=======
-    src/heap_angle.cpp
-    src/repose_case.cpp
-  DEPS biotill_common OpenMP::OpenMP_CXX)
->>>>>>> dem-repose
