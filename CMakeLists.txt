@@ -26,7 +26,7 @@ find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)
 
 # Layers, lowest first. A folder may only link to folders listed before it.
-set(BIOTILL_LAYERS common plot imaging curvefit doe dem geometry blades)
+set(BIOTILL_LAYERS common plot imaging curvefit doe dem geometry blades tillage)
 # Developers may build a subset (e.g. -DBIOTILL_ONLY_LAYERS="common;imaging").
 if(BIOTILL_ONLY_LAYERS)
   set(BIOTILL_LAYERS ${BIOTILL_ONLY_LAYERS})

@@ -1,0 +1,13 @@
+biotill_add_test(test_tillage_metrics
+  SOURCES
+    test_torque.cpp
+    test_kinematics.cpp
+    test_resistance.cpp
+    test_disturbed_area.cpp
+    test_soil_throw.cpp
+    test_disturbance.cpp
+    test_mixing.cpp
+    test_fragmentation.cpp
+    test_wear_regions.cpp
+    test_summary.cpp
+  DEPS biotill_tillage)

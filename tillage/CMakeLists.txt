@@ -1,0 +1,16 @@
+# Tillage experiments on top of dem/ and blades/. For now: metrics as pure
+# functions over particle snapshots and force/torque time series.
+biotill_add_library(tillage
+  SOURCES
+    src/checks.cpp
+    src/torque.cpp
+    src/kinematics.cpp
+    src/resistance.cpp
+    src/disturbed_area.cpp
+    src/soil_throw.cpp
+    src/disturbance.cpp
+    src/mixing.cpp
+    src/fragmentation.cpp
+    src/wear_regions.cpp
+    src/summary.cpp
+  DEPS biotill_dem biotill_common nlohmann_json::nlohmann_json fmt::fmt)
