@@ -33,6 +33,18 @@ Series sample(double rpm, int revs, int per_rev, F f) {
 
 }  // namespace
 
+TEST(TillageTorque, ResistingTorqueIsMinusTheAxialComponent) {
+  // Shaft along −y (any length): τ = (1, 4, 2) has component −4 along ω̂,
+  // so the resisting torque is +4 N·m.
+  const auto T = bt::resisting_torque_about_axis({{1, 4, 2}, {0, -3, 0}}, {0, -2, 0});
+  ASSERT_EQ(T.size(), 2u);
+  EXPECT_DOUBLE_EQ(T[0], 4);
+  EXPECT_DOUBLE_EQ(T[1], -3);
+  EXPECT_THROW_MSG(bt::resisting_torque_about_axis({{1, 0, 0}}, {0, 0, 0}), biotill::InputError, "rotation_axis");
+  EXPECT_THROW_MSG(bt::resisting_torque_about_axis({}, {0, 0, 1}), biotill::InputError,
+                   "torque_on_blade_Nm is empty");
+}
+
 TEST(TillageTorque, SkipFirstRevolutionAt240Rpm) {
   const std::vector<double> t = {0.0, 0.1, 0.2, 0.3, 1.0};
   const auto w = bt::skip_revolutions(t, 240.0);  // one revolution = 0.25 s

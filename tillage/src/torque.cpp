@@ -29,6 +29,19 @@ bool inside(double t, TimeWindow w) { return t >= w.t_begin_s && t <= w.t_end_s;
 
 }  // namespace
 
+std::vector<double> resisting_torque_about_axis(const std::vector<dem::Vec3>& torque_on_blade_Nm,
+                                                dem::Vec3 rotation_axis) {
+  detail::require_nonempty(torque_on_blade_Nm.size(), "torque series torque_on_blade_Nm");
+  const double n = dem::norm(rotation_axis);
+  if (!(n > 0) || !std::isfinite(n)) throw InputError("rotation_axis must be a finite non-zero vector");
+  const dem::Vec3 w = (1.0 / n) * rotation_axis;
+  std::vector<double> out;
+  out.reserve(torque_on_blade_Nm.size());
+  // Soil resisting the rotation pushes against ω: its torque along ω̂ is negative.
+  for (const auto& tau : torque_on_blade_Nm) out.push_back(-dem::dot(tau, w));
+  return out;
+}
+
 TimeWindow skip_revolutions(const std::vector<double>& t_s, double rpm, double revolutions) {
   detail::require_nonempty(t_s.size(), "time series t_s");
   detail::require_positive(rpm, "rotational speed rpm");

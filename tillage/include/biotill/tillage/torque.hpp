@@ -7,7 +7,16 @@
 #include <cstddef>
 #include <vector>
 
+#include "biotill/dem/vec3.hpp"
+
 namespace biotill::tillage {
+
+/// Resisting torque about the shaft, N·m: −τ·ω̂ for τ the torque of the soil
+/// on the blade (N·m, about a point on the shaft axis) and ω̂ the direction of
+/// the angular velocity (any non-zero length). Throws InputError on an empty
+/// series or a zero axis.
+std::vector<double> resisting_torque_about_axis(const std::vector<dem::Vec3>& torque_on_blade_Nm,
+                                                dem::Vec3 rotation_axis);
 
 /// Closed time window [t_begin_s, t_end_s], s.
 struct TimeWindow {
