@@ -69,18 +69,20 @@ TEST(TillageMixing, ShuffledBedIsNearlyFullyMixed) {
 }
 
 TEST(TillageMixing, HandComputedTwoZoneExample) {
-  // Sub-domain [0, 1): 3 of type 0, 1 of type 1; [1, 2]: 2 and 2. One
-  // particle above the top edge (thrown) is left out.
-  const std::vector<Vec3> x = {{0, 0, 0.1}, {0, 0, 0.2}, {0, 0, 0.3}, {0, 0, 0.4}, {0, 0, 1.1},
-                               {0, 0, 1.2}, {0, 0, 1.3}, {0, 0, 2.0}, {0, 0, 2.5}};
-  const std::vector<int> type = {0, 0, 0, 1, 0, 0, 1, 1, 1};
+  // Sub-domain [0, 1): 3 of type 0, 1 of type 1; [1, 2] (top edge closed):
+  // 1 and 1. One particle above the top edge (thrown) is left out.
+  const std::vector<Vec3> x = {{0, 0, 0.1}, {0, 0, 0.2}, {0, 0, 0.3}, {0, 0, 0.4},
+                               {0, 0, 1.1}, {0, 0, 2.0}, {0, 0, 2.5}};
+  const std::vector<int> type = {0, 0, 0, 1, 0, 1, 1};
   const auto m = bt::mixing_index(x, type, 2, {0.0, 1.0, 2.0});
   // SMI_1 = −(¾ ln ¾ + ¼ ln ¼)/ln 2 = 0.811278124459133; SMI_2 = 1.
   EXPECT_NEAR(m.subdomains[0].smi, 0.811278124459133, 1e-14);
   EXPECT_NEAR(m.subdomains[1].smi, 1.0, 1e-15);
-  EXPECT_EQ(m.particles_used, 8u);
-  // OMI = (4·0.811278 + 4·1)/8.
-  EXPECT_NEAR(m.omi, 0.905639062229566, 1e-14);
+  EXPECT_DOUBLE_EQ(m.subdomains[0].fraction[1], 0.25);
+  EXPECT_EQ(m.subdomains[1].particles, 2u);
+  EXPECT_EQ(m.particles_used, 6u);
+  // Particle-weighted: OMI = (4·0.811278 + 2·1)/6 (the plain mean would be 0.9056).
+  EXPECT_NEAR(m.omi, 0.874185416306089, 1e-14);
 }
 
 TEST(TillageMixing, BadInputNamesTheProblem) {
