@@ -12,13 +12,7 @@
 namespace dem_test {
 
 inline std::unique_ptr<Simulation> cohesive_bed(int threads, int side = 6) {
-  ContactModelSpec s;
-  s.restitution = 0.3;
-  s.friction = 0.5;
-  s.rolling = RollingModel::epsd2;
-  s.rolling_friction = 0.2;
-  s.cohesion = CohesionModel::sjkr;
-  s.cohesion_energy_density = 2e4;
+  const ContactModelSpec s = cohesive_spec(true);
   SimulationConfig c;
   c.dt = 4e-6;
   c.threads = threads;

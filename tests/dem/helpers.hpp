@@ -21,6 +21,35 @@ inline ContactModelSpec elastic_frictionless() {
   return s;
 }
 
+/// Hertz-Mindlin + SJKR cohesion (2e4 J/m^3), e = 0.3, mu = 0.5, optionally
+/// EPSD2 rolling friction 0.2: the bed law of the determinism tests.
+inline ContactModelSpec cohesive_spec(bool rolling) {
+  ContactModelSpec s;
+  s.restitution = 0.3;
+  s.friction = 0.5;
+  if (rolling) {
+    s.rolling = RollingModel::epsd2;
+    s.rolling_friction = 0.2;
+  }
+  s.cohesion = CohesionModel::sjkr;
+  s.cohesion_energy_density = 2e4;
+  return s;
+}
+
+/// Positions, velocities and spins of every particle in id order, flattened.
+inline std::vector<double> state_by_id(const Simulation& sim) {
+  std::vector<double> out;
+  for (std::int64_t id = 0; id < std::int64_t(sim.particles().size()); ++id) {
+    const int i = sim.index_of(id);
+    for (Vec3 q : {sim.particles().x[i], sim.particles().v[i], sim.particles().w[i]}) {
+      out.push_back(q.x);
+      out.push_back(q.y);
+      out.push_back(q.z);
+    }
+  }
+  return out;
+}
+
 /// Flat floor z = z0 covering [-L, L]^2 as an n x n grid of squares, each
 /// split into two triangles along its diagonal.
 inline MeshWall floor_mesh(double L, int n, int material, double z0 = 0) {

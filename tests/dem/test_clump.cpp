@@ -1,5 +1,6 @@
-// Rigid multi-sphere clumps: mass properties, free-flight rotation, momentum
-// conservation in a collision, incline stick/slide, thread determinism.
+// Rigid multi-sphere clumps: mass properties, member rigidity in free flight,
+// thread determinism. (Incline stick/slide, torque-free invariants and the
+// collision's momenta are validation cases: dem/src/validation/clumps.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,18 +20,6 @@ ClumpTemplate dumbbell(double r, double half) {
 }
 ClumpTemplate triple() {  // seed 002/004 style triple sphere, asymmetric
   return {"triple", {{{0, 0, 0}, 4e-3}, {{5e-3, 1e-3, 0}, 3e-3}, {{-2e-3, 4.5e-3, 1e-3}, 3.5e-3}}, 0};
-}
-Vec3 total_angular_momentum(const Simulation& sim) {
-  const auto& b = sim.clumps();
-  Vec3 L{};
-  for (std::size_t k = 0; k < b.size(); ++k) L += cross(b.x[k], b.mass[k] * b.v[k]) + b.L[k];
-  return L;
-}
-Vec3 total_momentum(const Simulation& sim) {
-  const auto& b = sim.clumps();
-  Vec3 P{};
-  for (std::size_t k = 0; k < b.size(); ++k) P += b.mass[k] * b.v[k];
-  return P;
 }
 }  // namespace
 
@@ -71,7 +60,7 @@ TEST(DemClump, BadTemplateNamesIt) {
   }
 }
 
-TEST(DemClump, FreeFlightConservesMomentumEnergyAndShape) {
+TEST(DemClump, FreeFlightKeepsMembersRigid) {
   SimulationConfig c;
   c.dt = 1e-5;
   c.gravity = {0, 0, 0};
@@ -98,80 +87,6 @@ TEST(DemClump, FreeFlightConservesMomentumEnergyAndShape) {
   // Tumbling: omega changes direction while L stays fixed.
   EXPECT_GT(norm(sim.clumps().omega(0) - w0), 1.0);
   EXPECT_NEAR(sim.clumps().x[0].x, 0.1 * 0.2, 1e-12);
-}
-
-TEST(DemClump, CollisionConservesLinearAndAngularMomentum) {
-  SimulationConfig c;
-  c.dt = 2e-6;
-  c.gravity = {0, 0, 0};
-  ContactModelSpec s;  // Hertz-Mindlin with damping, friction and rolling friction
-  s.restitution = 0.4;
-  s.friction = 0.6;
-  s.rolling = RollingModel::epsd2;
-  s.rolling_friction = 0.2;
-  Simulation sim(table(s), c);
-  const int t = sim.add_clump_template(triple());
-  sim.add_clump(t, {-12e-3, 0, 0}, rotation_quat({0.1, 0.7, 0}), {1.0, 0.05, 0}, {0, 0, 30});
-  sim.add_clump(t, {12e-3, 2e-3, 1e-3}, rotation_quat({-0.4, 0, 0.9}), {-1.0, 0, 0.02}, {10, 0, 0});
-  const Vec3 P0 = total_momentum(sim), L0 = total_angular_momentum(sim);
-  const double E0 = sim.kinetic_energy();
-  long touching = 0;
-  for (int k = 0; k < 15000; ++k) {
-    sim.step();
-    if (sim.num_contacts() > 0) ++touching;
-  }
-  ASSERT_GT(touching, 10);  // they did collide
-  EXPECT_LT(sim.kinetic_energy(), 0.95 * E0);  // damping dissipated energy
-  const Vec3 P1 = total_momentum(sim), L1 = total_angular_momentum(sim);
-  EXPECT_NEAR(norm(P1 - P0) / norm(P0), 0.0, 1e-10);
-  EXPECT_NEAR(norm(L1 - L0) / norm(L0), 0.0, 1e-9);
-}
-
-namespace {
-// Dumbbell lying along the slope on a plane, gravity tilted by theta: it
-// cannot roll, so it sticks for tan(theta) < mu and slides with
-// a = g (sin - mu cos) above. Returns the mean acceleration along x.
-double dumbbell_slope_acceleration(double mu, double theta, double* disp = nullptr) {
-  const double r = 4e-3, h = 4e-3, G = 9.81;
-  SimulationConfig c;
-  c.dt = 2e-6;
-  c.gravity = {G * std::sin(theta), 0, -G * std::cos(theta)};
-  ContactModelSpec s;
-  s.friction = mu;
-  s.restitution = 0.3;
-  Simulation sim(table(s), c);
-  sim.add_plane({{0, 0, 0}, {0, 0, 1}, 0, {}});
-  const int t = sim.add_clump_template(dumbbell(r, h));
-  // Static Hertz overlap of each sphere under half the weight.
-  const double m = 2 * sphere_mass(r);
-  const double Es = effective_youngs(soil(), soil());
-  const double d = std::pow(0.5 * m * G * std::cos(theta) / (4.0 / 3 * Es * std::sqrt(r)), 2.0 / 3);
-  const ClumpProperties& p = sim.clump_template(t);
-  // Body x axis (the dumbbell axis) along the world x (down the slope).
-  const Quat q = p.offsets[0].x != 0 ? Quat{} : rotation_quat({0, 0, M_PI / 2});
-  sim.add_clump(t, {0, 0, r - d}, q);
-  sim.run(10000);
-  const double x0 = sim.clumps().x[0].x, v0 = sim.clumps().v[0].x;
-  const double T = 0.04;
-  sim.run(long(T / c.dt + 0.5));
-  const double x1 = sim.clumps().x[0].x;
-  if (disp) *disp = x1;
-  return 2 * (x1 - x0 - v0 * T) / (T * T);
-}
-}  // namespace
-
-TEST(DemClump, SticksBelowFrictionAngle) {
-  const double th = 20 * M_PI / 180;  // tan = 0.364 < 0.5
-  double x = 0;
-  const double a = dumbbell_slope_acceleration(0.5, th, &x);
-  EXPECT_LT(std::abs(a), 1e-3 * 9.81);
-  EXPECT_LT(std::abs(x), 1e-5);  // only the elastic tangential creep of the Mindlin spring
-}
-
-TEST(DemClump, SlidesAboveFrictionAngle) {
-  const double th = 30 * M_PI / 180, mu = 0.3;  // tan = 0.577 > 0.3
-  const double a = dumbbell_slope_acceleration(mu, th);
-  EXPECT_NEAR(a / (9.81 * (std::sin(th) - mu * std::cos(th))), 1.0, 0.01);
 }
 
 TEST(DemClump, BedIsBitwiseIdenticalOnOneAndTwoThreads) {

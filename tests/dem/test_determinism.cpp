@@ -11,13 +11,7 @@ using namespace dem_test;
 
 namespace {
 std::vector<double> run_bed(int threads) {
-  ContactModelSpec s;
-  s.restitution = 0.3;
-  s.friction = 0.5;
-  s.rolling = RollingModel::epsd2;
-  s.rolling_friction = 0.2;
-  s.cohesion = CohesionModel::sjkr;
-  s.cohesion_energy_density = 2e4;
+  const ContactModelSpec s = cohesive_spec(true);
   SimulationConfig c;
   c.dt = 4e-6;
   c.threads = threads;
@@ -36,15 +30,7 @@ std::vector<double> run_bed(int threads) {
                        2e-3 * (1 + 0.05 * u(rng)), 0, {0.2 * u(rng), 0.2 * u(rng), -0.8 + 0.2 * u(rng)});
   sim.run(1500);
   EXPECT_GT(sim.num_rebuilds(), 2);
-  std::vector<double> out;
-  for (std::int64_t id = 0; id < std::int64_t(sim.particles().size()); ++id) {
-    const int i = sim.index_of(id);
-    for (Vec3 q : {sim.particles().x[i], sim.particles().v[i], sim.particles().w[i]}) {
-      out.push_back(q.x);
-      out.push_back(q.y);
-      out.push_back(q.z);
-    }
-  }
+  std::vector<double> out = state_by_id(sim);
   const Vec3 fm = sim.mesh(0).force(), tm = sim.mesh(0).torque_about_pivot();
   for (double q : {fm.x, fm.y, fm.z, tm.x, tm.y, tm.z, sim.plane_force(4).z}) out.push_back(q);
   return out;

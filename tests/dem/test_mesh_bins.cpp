@@ -28,11 +28,7 @@ MeshWall vertical_plate(double x0, double x1, double z0, double z1, double y0, i
 }
 
 std::vector<double> run_sweep(bool brute, int threads, double* mesh_force) {
-  ContactModelSpec s;
-  s.restitution = 0.3;
-  s.friction = 0.5;
-  s.cohesion = CohesionModel::sjkr;
-  s.cohesion_energy_density = 2e4;
+  const ContactModelSpec s = cohesive_spec(false);
   SimulationConfig c;
   c.dt = 4e-6;
   c.threads = threads;
@@ -57,15 +53,7 @@ std::vector<double> run_sweep(bool brute, int threads, double* mesh_force) {
       }
   sim.run(500);
   EXPECT_GT(sim.num_rebuilds(), 2);
-  std::vector<double> out;
-  for (std::int64_t id = 0; id < std::int64_t(sim.particles().size()); ++id) {
-    const int i = sim.index_of(id);
-    for (Vec3 q : {sim.particles().x[i], sim.particles().v[i], sim.particles().w[i]}) {
-      out.push_back(q.x);
-      out.push_back(q.y);
-      out.push_back(q.z);
-    }
-  }
+  std::vector<double> out = state_by_id(sim);
   const Vec3 fm = sim.mesh(0).force(), tm = sim.mesh(0).torque_about_pivot();
   for (double q : {fm.x, fm.y, fm.z, tm.x, tm.y, tm.z}) out.push_back(q);
   const MeshLoads& L = sim.mesh(0).loads();
