@@ -38,6 +38,8 @@ biotill_add_library(dem
     src/deck/parse.cpp
     src/deck/time_step.cpp
     src/deck/mesh_load.cpp
+    src/deck/mesh_wear.cpp
+    src/deck/bonds.cpp
     src/deck/build.cpp
   DEPS biotill_common biotill_geometry Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # yaml-cpp only in src/deck/ (decks); not exposed by any public header.

@@ -82,6 +82,10 @@ Runner setup_sim(CLI::App& sub) {
     o.progress = [](const dem::RunProgress& p) { info(dem::progress_line(p)); };
     domain_of(deck, o.domain_lo, o.domain_hi);
     for (const auto& m : deck.meshes) o.mesh_names.push_back(std::filesystem::path(m.file).stem().string());
+    if (!deck.bonds.empty() && sim->bonds().empty())
+      warn(fmt::format("{}: 'bonds' formed no bond: no two particles of the bonded materials touch after insertion "
+                       "(use placement: lattice or a formation_gap > 0)",
+                       deck.path));
     // A mesh that jumps a good part of a particle per step misses contacts.
     if (sim->num_meshes() > 0 && sim->particles().size() > 0) {
       const double travel = sim->max_mesh_travel_per_step(), rmin = sim->min_radius();

@@ -158,6 +158,7 @@ class Driver {
     s.checkpoints = checkpoints_;
     s.snapshots = snapshots_written_;
     s.timeseries_rows = rows_;
+    write_triangle_tables();
     write_summary(s, s.completed ? "completed" : "stopped", "", t0);
     return s;
   }
@@ -174,6 +175,7 @@ class Driver {
       const std::string f = e.path().filename().string();
       bool ours = f == "timeseries.csv" || f == "summary.json" || f == "checkpoint.json" ||
                   (starts_with(f, "checkpoint_") && ends_with(f, ".bin"));
+      for (const auto& m : mesh_names_) ours = ours || f == m + "_triangles.csv";
       for (const auto& st : stems)
         ours = ours || f == st + ".pvd" || (starts_with(f, st + "_") && ends_with(f, ".vtp"));
       if (ours && e.is_regular_file()) old.push_back(e.path());
@@ -187,6 +189,12 @@ class Driver {
       std::ofstream out(dir_ / "timeseries.csv", std::ios::binary | std::ios::trunc);
       out << "# biotill dem time series. Forces and torques are those the particles exert on the wall;\n"
              "# mesh torque about the mesh's rotation point, *_Taxis_Nm = its component along the rotation axis.\n";
+      bool loads = false;
+      for (int m = 0; m < int(sim_.num_meshes()); ++m) loads = loads || sim_.mesh(m).tracks_loads();
+      if (loads)
+        out << "# *_wear_m3: Archard wear volume since t = 0 (mesh or triangle group); *_mean_normal_stress_Pa: the "
+               "mesh's total normal force / its area.\n";
+      if (!sim_.bonds().empty()) out << "# bonds_intact, bonds_broken: parallel bonds (counts).\n";
       out << header() << "\n";
       if (!out) throw IoError(fmt::format("cannot write '{}'", (dir_ / "timeseries.csv").string()));
     }
@@ -245,6 +253,12 @@ class Driver {
       for (const char* c : {"Fx_N", "Fy_N", "Fz_N", "Tx_Nm", "Ty_Nm", "Tz_Nm", "Taxis_Nm"}) h += "," + m + "_" + c;
     for (const auto& p : plane_names_)
       for (const char* c : {"Fx_N", "Fy_N", "Fz_N"}) h += "," + p + "_" + c;
+    for (int m = 0; m < int(sim_.num_meshes()); ++m) {
+      if (!sim_.mesh(m).tracks_loads()) continue;
+      h += "," + mesh_names_[m] + "_wear_m3," + mesh_names_[m] + "_mean_normal_stress_Pa";
+      for (const auto& g : sim_.mesh(m).loads().group_names()) h += "," + mesh_names_[m] + "_" + g + "_wear_m3";
+    }
+    if (!sim_.bonds().empty()) h += ",bonds_intact,bonds_broken";
     return h;
   }
 
@@ -261,8 +275,46 @@ class Driver {
       const Vec3 f = sim_.plane_force(k);
       r += fmt::format(",{:.12g},{:.12g},{:.12g}", f.x, f.y, f.z);
     }
+    for (int m = 0; m < int(sim_.num_meshes()); ++m) {
+      const MeshWall& mw = sim_.mesh(m);
+      if (!mw.tracks_loads()) continue;
+      // Sums in triangle order; the mean normal stress is area-weighted
+      // (total normal force / total area) at this step.
+      const MeshLoads& L = mw.loads();
+      double wear = 0, fn = 0, area = 0;
+      for (int t = 0; t < int(L.size()); ++t) {
+        wear += L.wear_volume(t);
+        fn += L.normal_force(t);
+        area += L.area(t);
+      }
+      r += fmt::format(",{:.12g},{:.12g}", wear, fn / area);
+      for (const auto& g : L.group_names()) r += fmt::format(",{:.12g}", L.group(g).wear_volume);
+    }
+    if (!sim_.bonds().empty()) {
+      const std::size_t broken = sim_.num_broken_bonds();
+      r += fmt::format(",{},{}", sim_.bonds().size() - broken, broken);
+    }
     r += "\n";
     ts_.write(r.data(), std::streamsize(r.size()));
+  }
+
+  // <mesh>_triangles.csv per mesh tracking loads: the per-triangle wear and
+  // time-mean stresses since t = 0 (rewritten whole, atomically).
+  void write_triangle_tables() const {
+    for (int m = 0; m < int(sim_.num_meshes()); ++m) {
+      const MeshWall& mw = sim_.mesh(m);
+      if (!mw.tracks_loads()) continue;
+      const MeshLoads& L = mw.loads();
+      std::string out = fmt::format(
+          "# biotill dem per-triangle loads of mesh '{}' at t = {:.12g} s (step {}); triangle = 0-based index in "
+          "the mesh file;\n# Archard wear constant {:.6g} 1/Pa; mean stresses are time means over {:.12g} s.\n",
+          mesh_names_[m], sim_.time(), sim_.steps_done(), L.wear_constant(), L.interval());
+      out += "triangle,area_m2,wear_volume_m3,wear_depth_m,mean_normal_stress_Pa,mean_shear_stress_Pa\n";
+      for (int t = 0; t < int(L.size()); ++t)
+        out += fmt::format("{},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n", t, L.area(t), L.wear_volume(t),
+                           L.wear_depth(t), L.mean_normal_stress(t), L.mean_shear_stress(t));
+      write_file_atomic(dir_ / (mesh_names_[m] + "_triangles.csv"), out);
+    }
   }
 
   static std::string snap_name(const std::string& stem, std::size_t index) {

@@ -102,6 +102,20 @@ void write_mesh_vtp(const std::filesystem::path& path, const MeshWall& mesh) {
     off.push_back(std::int64_t(3 * (t + 1)));
   }
   Appended a;
+  if (mesh.tracks_loads()) {  // per triangle: ParaView colours the surface by them
+    const MeshLoads& L = mesh.loads();
+    std::vector<double> sn(nt), st(nt), wd(nt);
+    for (std::size_t t = 0; t < nt; ++t) {
+      sn[t] = L.normal_stress(int(t));
+      st[t] = L.shear_stress(int(t));
+      wd[t] = L.wear_depth(int(t));
+    }
+    a.xml += "      <CellData Scalars=\"wear_depth_m\">\n";
+    a.array("        ", "Float64", "normal_stress_Pa", 1, sn);
+    a.array("        ", "Float64", "shear_stress_Pa", 1, st);
+    a.array("        ", "Float64", "wear_depth_m", 1, wd);
+    a.xml += "      </CellData>\n";
+  }
   a.xml += "      <Points>\n";
   a.array("        ", "Float64", "position_m", 3, flat(mesh.vertices()));
   a.xml += "      </Points>\n      <Polys>\n";

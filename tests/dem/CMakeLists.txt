@@ -22,4 +22,5 @@ biotill_add_test(test_dem_deck
     test_insertion.cpp
     test_deck.cpp
     test_deck_docs.cpp
+    test_deck_bonds_wear.cpp
   DEPS biotill_dem)

@@ -73,6 +73,27 @@ inline std::string state_difference(const Simulation& a, const Simulation& b) {
     const Vec3 fa = a.plane_force(k), fb = b.plane_force(k);
     if (std::memcmp(&fa, &fb, sizeof fa)) return "plane force";
   }
+  // Bond loads and mesh wear accumulators (when present), bit for bit.
+  if (a.bonds().size() != b.bonds().size()) return "bond count";
+  for (std::size_t k = 0; k < a.bonds().size(); ++k) {
+    const Bond &x = a.bonds()[k], &y = b.bonds()[k];
+    if (x.a != y.a || x.b != y.b || x.type != y.type || x.state.broken != y.state.broken ||
+        std::memcmp(&x.state.fn, &y.state.fn, sizeof x.state.fn) || std::memcmp(&x.state.ft, &y.state.ft, sizeof x.state.ft) ||
+        std::memcmp(&x.state.mn, &y.state.mn, sizeof x.state.mn) || std::memcmp(&x.state.mt, &y.state.mt, sizeof x.state.mt))
+      return "bond " + std::to_string(k);
+  }
+  for (int m = 0; m < int(a.num_meshes()); ++m) {
+    const MeshLoads &la = a.mesh(m).loads(), &lb = b.mesh(m).loads();
+    if (la.enabled() != lb.enabled() || la.size() != lb.size()) return "mesh load tracking";
+    if (!la.enabled()) continue;
+    for (int t = 0; t < int(la.size()); ++t) {
+      const double va[] = {la.wear_volume(t), la.normal_force(t), la.shear_force(t), la.mean_normal_stress(t),
+                           la.mean_shear_stress(t)};
+      const double vb[] = {lb.wear_volume(t), lb.normal_force(t), lb.shear_force(t), lb.mean_normal_stress(t),
+                           lb.mean_shear_stress(t)};
+      if (std::memcmp(va, vb, sizeof va)) return "mesh loads of triangle " + std::to_string(t);
+    }
+  }
   return "";
 }
 

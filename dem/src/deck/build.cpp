@@ -1,5 +1,8 @@
 // Deck -> Simulation: contact table, walls, moving meshes and the seeded
-// particle insertions (spheres and multi-sphere clumps), in deck order.
+// particle insertions (spheres and multi-sphere clumps), in deck order, then
+// the parallel bonds between touching particles.
+#include <cmath>
+
 #include "biotill/common/error.hpp"
 #include "biotill/dem/deck.hpp"
 #include "biotill/dem/clump.hpp"
@@ -44,6 +47,8 @@ std::unique_ptr<Simulation> build_simulation(const Deck& d) {
       const Vec3 v = m.velocity;
       mw.set_translation([v](double) { return v; });
     }
+    if (m.track_loads) mw.track_loads(m.wear_constant);
+    for (const auto& g : m.groups) mw.add_group(g.name, g.triangles);
     sim->add_mesh(std::move(mw));
   }
 
@@ -91,6 +96,16 @@ std::unique_ptr<Simulation> build_simulation(const Deck& d) {
       for (const auto& p : out) sim->add_sphere(p.x, p.radius, mat, ins.velocity);
     }
     placed.insert(placed.end(), out.begin(), out.end());
+  }
+
+  // Bonds form once, now (EDEM: at the bond formation time). A lattice puts
+  // neighbours exactly one diameter apart up to round-off, so "touching"
+  // admits a gap of 1e-6 of the smallest radius.
+  const double touch = std::isfinite(sim->min_radius()) ? 1e-6 * sim->min_radius() : 0.0;
+  for (const auto& b : d.bonds) {
+    const int type = sim->add_bond_type(b.params);
+    sim->bond_touching(type, b.formation_gap_m + touch, d.material_index(b.material_a),
+                       d.material_index(b.material_b));
   }
   return sim;
 }

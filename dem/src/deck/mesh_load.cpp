@@ -92,6 +92,7 @@ void parse_meshes(const Reader& r, const YAML::Node& root, Deck& d) {
       r.check_map(tn, wt);
       m.velocity = r.vec3(tn, wt, "velocity");
     }
+    parse_mesh_wear(r, n, w, m);
     d.meshes.push_back(std::move(m));
   }
 }

@@ -354,6 +354,7 @@ Deck parse_deck(const std::string& text, const std::string& name) {
     parse_insertions(r, root, d);
     parse_walls(r, root, d);
     detail::parse_meshes(r, root, d);
+    detail::parse_bonds(r, root, d);
     check_pairs(r, root, d);
     detail::resolve_time_step(r, root, d);
   } catch (const InputError&) {

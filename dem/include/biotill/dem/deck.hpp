@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "biotill/dem/contact/parallel_bond.hpp"
 #include "biotill/dem/contact_table.hpp"
 #include "biotill/dem/insertion.hpp"
 #include "biotill/dem/materials.hpp"
@@ -66,6 +67,21 @@ struct DeckWall {
   std::string material;
 };
 
+/// Parallel bonds (contact/parallel_bond.hpp) formed once, right after
+/// insertion, between the particles of the two materials whose surfaces are
+/// closer than formation_gap_m.
+struct DeckBond {
+  std::string material_a, material_b;
+  BondParams params;
+  double formation_gap_m = 0;  ///< m; 0: touching (within round-off) only
+};
+
+/// A named set of triangles of a mesh file (0-based indices), for per-group wear.
+struct DeckMeshGroup {
+  std::string name;
+  std::vector<int> triangles;
+};
+
 /// omega(t) = omega * min(1, t / ramp) for ramp > 0, else omega (rad/s).
 double ramped_omega(double omega, double ramp_s, double t);
 
@@ -82,6 +98,9 @@ struct DeckMesh {
   double omega_rad_s = 0;        ///< final rate, rad/s
   double ramp_s = 0;             ///< omega(t) = omega * min(1, t / ramp)
   Vec3 velocity;                 ///< m/s translation (superposed with rotation)
+  bool track_loads = false;      ///< per-triangle loads and Archard wear (MeshWall::track_loads)
+  double wear_constant = 0;      ///< Archard alpha_s, 1/Pa = m^2/N
+  std::vector<DeckMeshGroup> groups;
   /// omega(t), rad/s.
   double omega_at(double t) const;
 };
@@ -104,6 +123,7 @@ struct Deck {
   std::vector<DeckInsertion> insertions;
   std::vector<DeckWall> walls;
   std::vector<DeckMesh> meshes;
+  std::vector<DeckBond> bonds;
 
   int material_index(const std::string& name) const;
   const DeckTemplate& template_named(const std::string& name) const;
@@ -114,8 +134,9 @@ Deck load_deck(const std::string& path);
 /// Parses and validates; relative mesh paths are resolved against the folder
 /// of name_for_messages. Throws InputError "name:line: key 'a.b': what".
 Deck parse_deck(const std::string& yaml_text, const std::string& name_for_messages);
-/// Creates the simulation: contact table, walls, moving meshes, and the
-/// inserted particles (seeded: the same deck gives the same particles).
+/// Creates the simulation: contact table, walls, moving meshes (with load
+/// tracking and groups), the inserted particles (seeded: the same deck gives
+/// the same particles) and then the bonds between touching particles.
 std::unique_ptr<Simulation> build_simulation(const Deck& deck);
 /// The key reference table (Markdown) from the registry.
 std::string deck_keys_markdown();

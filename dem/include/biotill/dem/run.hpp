@@ -2,7 +2,8 @@
 // The run driver: advances a Simulation to an end time and writes into one
 // output folder a time series (timeseries.csv), VTK snapshots (.vtp + .pvd
 // collections), checkpoints (checkpoint_<step>.bin + checkpoint.json) and
-// summary.json; resumes from the last checkpoint and stops with a
+// summary.json, and for meshes tracking loads <mesh>_triangles.csv
+// (per-triangle wear and mean stresses, at the end of the call); resumes from the last checkpoint and stops with a
 // NumericalError on divergence. File formats: docs/dem.md "Run and checkpoints".
 #include <functional>
 #include <string>

@@ -14,7 +14,9 @@ namespace biotill::dem {
 /// Particles in id order as vertices, point arrays radius_m, velocity_m_s,
 /// angular_velocity_rad_s (3 components), id (Int64), material (Int32); positions in m.
 void write_particles_vtp(const std::filesystem::path& path, const Simulation& sim);
-/// Current mesh vertices (m) and triangles.
+/// Current mesh vertices (m) and triangles; for a mesh tracking loads also
+/// cell arrays normal_stress_Pa, shear_stress_Pa (last evaluation) and
+/// wear_depth_m (accumulated).
 void write_mesh_vtp(const std::filesystem::path& path, const MeshWall& mesh);
 
 struct PvdEntry {
