@@ -31,7 +31,8 @@ class Grid {
  public:
   explicit Grid(double cell) : h_(cell) {}
   void add(int i, Vec3 x) { cells_[key(cell(x.x), cell(x.y), cell(x.z))].push_back(i); }
-  bool overlaps(Vec3 x, double r, const std::vector<InsertedSphere>& all) const {
+  /// tol: relative slack on the contact distance (touching within it is no overlap).
+  bool overlaps(Vec3 x, double r, const std::vector<InsertedSphere>& all, double tol = 0) const {
     const long cx = cell(x.x), cy = cell(x.y), cz = cell(x.z);
     for (long i = cx - 1; i <= cx + 1; ++i)
       for (long j = cy - 1; j <= cy + 1; ++j)
@@ -39,7 +40,7 @@ class Grid {
           auto it = cells_.find(key(i, j, k));
           if (it == cells_.end()) continue;
           for (int n : it->second) {
-            const double d = r + all[n].radius;
+            const double d = (r + all[n].radius) * (1 - tol);
             if (norm2(all[n].x - x) < d * d) return true;
           }
         }
@@ -186,7 +187,9 @@ std::vector<InsertedSphere> insert_spheres(const InsertionSpec& spec,
       for (double y = blo.y + rmax; y <= bhi.y - rmax && k < n; y += a)
         for (double x = blo.x + rmax; x <= bhi.x - rmax && k < n; x += a) {
           const Vec3 p{x, y, z};
-          if (!g.contains(p, rmax) || grid.overlaps(p, radii[k], all)) continue;
+          // Neighbouring sites are one diameter apart up to the round-off of
+          // the running sums: exactly touching spheres must not count as overlapping.
+          if (!g.contains(p, rmax) || grid.overlaps(p, radii[k], all, 1e-9)) continue;
           all.push_back({p, radii[k]});
           grid.add(int(all.size() - 1), p);
           if (++k == n) break;

@@ -87,7 +87,7 @@ const char* kPlate =
     "f 1 2 3\nf 1 3 4\nf 2 5 6\nf 2 6 3\n";
 
 // A bonded 5 x 4 raft of spheres resting on the plate, sliding at 0.5 m/s
-// in +x: 200 steps of 5e-5 s.
+// in +x: 200 steps of 5e-5 s, 13.5 .. 45.5 mm in x at the start.
 std::string sliding_deck(const std::string& mesh_extra = "    wear_constant: 1.4e-7\n"
                                                           "    groups:\n"
                                                           "      - {name: front, triangles: [0, 1]}\n"
@@ -99,7 +99,7 @@ time_step: {dt: 5.0e-5}
 outputs: {timeseries_interval: 5.0e-4, vtk_interval: 0.005, checkpoint_interval: 0.005}
 )" + kMaterials + R"(insertions:
   - template: s4
-    region: {type: box, min: [0.01, 0.01, 0], max: [0.0505, 0.0425, 0.0085]}
+    region: {type: box, min: [0.0095, 0.0095, 0], max: [0.052, 0.044, 0.0085]}
     count: 20
     placement: lattice
     velocity: [0.5, 0, 0]
@@ -153,7 +153,15 @@ TEST(DeckBonds, LatticeNeighboursAreBondedOnce) {
 
 TEST(DeckBonds, FormationGapAlsoBondsFaceDiagonals) {
   // Face diagonals are a sqrt 2 - 2r = 3.31 mm apart, body diagonals 5.86 mm.
-  const Deck d = parsed(lattice_deck(kBonds + "    formation_gap: 0.0035\n    radius_multiplier: 0.5\n"));
+  const std::string text = lattice_deck(kBonds + "    formation_gap: 0.0035\n    radius_multiplier: 0.5\n");
+  // Bond candidates come from the neighbour list: the gap must fit the skin.
+  try {
+    build_simulation(parsed(text));
+    ADD_FAILURE() << "no error for a formation gap wider than the skin";
+  } catch (const biotill::InputError& e) {
+    EXPECT_HAS(std::string(e.what()), "key 'bonds[0].formation_gap': 0.003500 m exceeds the neighbour skin 0.000800 m");
+  }
+  const Deck d = parsed("neighbour: {skin: 0.004}\n" + text);
   EXPECT_EQ(d.bonds[0].formation_gap_m, 0.0035);
   EXPECT_EQ(d.bonds[0].params.radius_multiplier, 0.5);
   const auto sim = build_simulation(d);

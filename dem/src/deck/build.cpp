@@ -101,8 +101,18 @@ std::unique_ptr<Simulation> build_simulation(const Deck& d) {
   // Bonds form once, now (EDEM: at the bond formation time). A lattice puts
   // neighbours exactly one diameter apart up to round-off, so "touching"
   // admits a gap of 1e-6 of the smallest radius.
-  const double touch = std::isfinite(sim->min_radius()) ? 1e-6 * sim->min_radius() : 0.0;
-  for (const auto& b : d.bonds) {
+  // Candidates come from the neighbour list, which holds the pairs closer
+  // than the skin (engine default 0.2 x smallest radius): a wider formation
+  // gap would silently miss pairs.
+  const double rmin = sim->min_radius();
+  const double touch = std::isfinite(rmin) ? 1e-6 * rmin : 0.0;
+  const double skin = d.skin_m > 0 ? d.skin_m : 0.2 * rmin;
+  for (std::size_t k = 0; k < d.bonds.size(); ++k) {
+    const DeckBond& b = d.bonds[k];
+    if (b.formation_gap_m + touch > skin)
+      throw InputError(d.path + ": key 'bonds[" + std::to_string(k) + "].formation_gap': " +
+                       std::to_string(b.formation_gap_m) + " m exceeds the neighbour skin " + std::to_string(skin) +
+                       " m; set neighbour.skin to at least the formation gap");
     const int type = sim->add_bond_type(b.params);
     sim->bond_touching(type, b.formation_gap_m + touch, d.material_index(b.material_a),
                        d.material_index(b.material_b));
