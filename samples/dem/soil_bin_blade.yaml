@@ -84,3 +84,4 @@ meshes:
       ramp_time: 0.05        # s
     translation:
       velocity: [0.25, 0, 0] # m/s forward travel (trochoid with the rotation)
+    wear_constant: 1.4e-7    # 1/Pa, Archard alpha_s (seed 002): wear columns, cell data, blade_plate_triangles.csv
