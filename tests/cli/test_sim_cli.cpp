@@ -32,6 +32,10 @@ TEST(SimCli, SampleDeckWritesTimeSeriesVtkAndSummary) {
   EXPECT_NE(ts.find("time_s,step,kinetic_energy_J,contacts,blade_plate_Fx_N"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "particles.pvd"));
   EXPECT_TRUE(fs::exists(out / "blade_plate.pvd"));
+  // The blade tracks wear (wear_constant): columns, cell data, per-triangle table.
+  EXPECT_NE(ts.find(",blade_plate_wear_m3,blade_plate_mean_normal_stress_Pa"), std::string::npos);
+  EXPECT_NE(slurp(out / "blade_plate_000000.vtp").find("Name=\"wear_depth_m\""), std::string::npos);
+  EXPECT_NE(slurp(out / "blade_plate_triangles.csv").find("triangle,area_m2,wear_volume_m3"), std::string::npos);
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(j["status"], "stopped");
   EXPECT_EQ(j["step"].get<int>(), 40);
