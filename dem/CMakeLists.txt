@@ -38,6 +38,8 @@ biotill_add_library(dem
     src/deck/parse.cpp
     src/deck/time_step.cpp
     src/deck/mesh_load.cpp
+    src/deck/mesh_wear.cpp
+    src/deck/bonds.cpp
     src/deck/build.cpp
     src/heap_angle.cpp
     src/repose_case.cpp

@@ -22,6 +22,7 @@ biotill_add_test(test_dem_deck
     test_insertion.cpp
     test_deck.cpp
     test_deck_docs.cpp
+    test_deck_bonds_wear.cpp
   DEPS biotill_dem)
 # Angle of repose: the heap-profile analysis and the poured-heap case.
 biotill_add_test(test_dem_repose
