@@ -12,3 +12,6 @@ biotill_add_library(dem
     src/integrator.cpp
     src/simulation.cpp
   DEPS biotill_common OpenMP::OpenMP_CXX)
+# sqrt and friends without errno: lets the contact kernel use the hardware
+# square root inline; results are bitwise unchanged (no -ffast-math).
+target_compile_options(biotill_dem PRIVATE -fno-math-errno)

@@ -143,6 +143,7 @@ void NeighborList::build(const Particles& p, double extra, int threads) {
     std::sort(j.begin() + offset[i], j.begin() + offset[i + 1]);
   }
   hist.assign(j.size(), ContactHistory{});
+  built_ids_ = p.id;
 
   // Transpose: for each particle the entries where it is the j partner.
   t_offset.assign(n + 1, 0);
@@ -151,6 +152,35 @@ void NeighborList::build(const Particles& p, double extra, int threads) {
   t_entry.resize(j.size());
   std::vector<int> fill(t_offset.begin(), t_offset.end() - 1);
   for (int k = 0; k < int(j.size()); ++k) t_entry[fill[j[k]]++] = k;
+}
+
+void NeighborList::rebuild_same_order(const Particles& p, double extra, int threads) {
+  std::vector<int> old_off, old_j;
+  std::vector<ContactHistory> old_hist;
+  old_off.swap(offset);
+  old_j.swap(j);
+  old_hist.swap(hist);
+  const int n_old = std::min(int(old_off.size()) - 1, int(p.size()));
+  if (n_old > 0 && !std::equal(p.id.begin(), p.id.begin() + n_old, built_ids_.begin())) {
+    // Indices changed behind our back: fall back to matching by ids.
+    offset.swap(old_off);
+    j.swap(old_j);
+    hist.swap(old_hist);
+    const auto saved = save_history(built_ids_.data());
+    build(p, extra, threads);
+    restore_history(p, saved);
+    return;
+  }
+  build(p, extra, threads);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int i = 0; i < n_old; ++i) {
+    int a = old_off[i];
+    const int a1 = old_off[i + 1];
+    for (int k = offset[i]; k < offset[i + 1] && a < a1; ++k) {
+      while (a < a1 && old_j[a] < j[k]) ++a;
+      if (a < a1 && old_j[a] == j[k]) hist[k] = old_hist[a++];
+    }
+  }
 }
 
 namespace {
@@ -163,12 +193,16 @@ std::uint64_t make_key(std::int64_t a, std::int64_t b) {
 }  // namespace
 
 std::vector<NeighborList::Saved> NeighborList::save_history(const Particles& p) const {
+  return save_history(p.id.data());
+}
+
+std::vector<NeighborList::Saved> NeighborList::save_history(const std::int64_t* id) const {
   std::vector<Saved> out;
   const int n = int(offset.size()) - 1;
   for (int i = 0; i < n; ++i) {
     for (int k = offset[i]; k < offset[i + 1]; ++k) {
       if (!nonzero(hist[k])) continue;
-      const std::int64_t a = p.id[i], b = p.id[j[k]];
+      const std::int64_t a = id[i], b = id[j[k]];
       ContactHistory h = hist[k];
       if (a > b) {  // store oriented with the smaller id as i
         h.shear = -h.shear;
@@ -203,7 +237,7 @@ void NeighborList::restore_history(const Particles& p, const std::vector<Saved>&
 
 std::size_t NeighborList::bytes() const {
   return (offset.size() + j.size() + t_offset.size() + t_entry.size()) * sizeof(int) +
-         hist.size() * sizeof(ContactHistory);
+         hist.size() * sizeof(ContactHistory) + built_ids_.size() * sizeof(std::int64_t);
 }
 
 }  // namespace biotill::dem

@@ -18,6 +18,17 @@ std::int64_t mesh_key(int m, int t) { return (std::int64_t(m + 1) << 32) | std::
 bool nonzero(const ContactHistory& h) {
   return h.plastic != 0 || norm2(h.shear) != 0 || norm2(h.roll) != 0;
 }
+struct Box {  // axis-aligned bounding box
+  Vec3 lo, hi;
+  void grow(Vec3 p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  bool near(Vec3 p, double cut) const {  // within cut of the box (per axis)
+    return p.x > lo.x - cut && p.x < hi.x + cut && p.y > lo.y - cut && p.y < hi.y + cut &&
+           p.z > lo.z - cut && p.z < hi.z + cut;
+  }
+};
 }  // namespace
 
 Simulation::Simulation(ContactTable table, SimulationConfig cfg)
@@ -82,9 +93,12 @@ void Simulation::rebuild() {
   }
   if (skin_ <= 0) skin_ = n > 0 ? 0.2 * rmin : 1e-3;
   gap_ = table_.max_gap(rmax);
-  const auto saved = nl_.save_history(p_);
+  const bool reorder = cfg_.reorder_every > 0 && rebuilds_ % cfg_.reorder_every == 0 && n > 1;
+  // Histories follow ids through a reordering; otherwise indices are stable
+  // and a per-particle merge of old and new lists carries them over.
+  const auto saved = reorder ? nl_.save_history(p_) : std::vector<NeighborList::Saved>{};
 
-  if (cfg_.reorder_every > 0 && rebuilds_ % cfg_.reorder_every == 0 && n > 1) {
+  if (reorder) {
     const auto order = NeighborList::morton_order(p_, 2 * rmax + skin_ + gap_);
     p_.permute(order);
     std::vector<WallSlot> s(slots_.size());
@@ -97,8 +111,12 @@ void Simulation::rebuild() {
     slot_count_.swap(c);
     for (int k = 0; k < n; ++k) index_of_id_[p_.id[k]] = k;
   }
-  nl_.build(p_, skin_ + gap_, cfg_.threads);
-  nl_.restore_history(p_, saved);
+  if (reorder) {
+    nl_.build(p_, skin_ + gap_, cfg_.threads);
+    nl_.restore_history(p_, saved);
+  } else {
+    nl_.rebuild_same_order(p_, skin_ + gap_, cfg_.threads);
+  }
   pair_force_.resize(nl_.num_pairs());
   x_ref_ = p_.x;
   for (auto& m : meshes_) m.mark_reference();
@@ -109,6 +127,26 @@ void Simulation::rebuild() {
   plane_ref_.resize(planes_.size());
   for (std::size_t k = 0; k < planes_.size(); ++k) plane_ref_[k] = planes_[k].point;
   if (!meshes_.empty() || !planes_.empty()) {
+    // Bounding boxes of each mesh and triangle: a centre outside a box grown
+    // by 'cut' cannot be within 'cut' of it, so the exact closest-point test
+    // runs only where it can succeed (same candidates, far fewer tests).
+    std::vector<std::vector<Box>> tri_box(meshes_.size());
+    std::vector<Box> mesh_box(meshes_.size());
+    for (std::size_t m = 0; m < meshes_.size(); ++m) {
+      const auto& mw = meshes_[m];
+      const auto& V = mw.vertices();
+      tri_box[m].resize(mw.num_triangles());
+      for (int t = 0; t < int(mw.num_triangles()); ++t) {
+        const auto& tr = mw.triangle(t);
+        Box b{V[tr[0]], V[tr[0]]};
+        b.grow(V[tr[1]]);
+        b.grow(V[tr[2]]);
+        tri_box[m][t] = b;
+        if (t == 0) mesh_box[m] = b;
+        mesh_box[m].grow(b.lo);
+        mesh_box[m].grow(b.hi);
+      }
+    }
     std::vector<int> count(n, 0);
     auto visit = [&](int i, auto&& fn) {
       const double cut = p_.radius[i] + skin_ + gap_;
@@ -119,7 +157,9 @@ void Simulation::rebuild() {
       for (int m = 0; m < int(meshes_.size()); ++m) {
         const auto& mw = meshes_[m];
         const auto& V = mw.vertices();
+        if (!mesh_box[m].near(p_.x[i], cut)) continue;
         for (int t = 0; t < int(mw.num_triangles()); ++t) {
+          if (!tri_box[m][t].near(p_.x[i], cut)) continue;
           const auto& tr = mw.triangle(t);
           const TriHit h = closest_on_triangle(p_.x[i], V[tr[0]], V[tr[1]], V[tr[2]], 0.0);
           if (h.dist2 < cut * cut) fn(mesh_key(m, t));
@@ -251,11 +291,16 @@ void Simulation::pair_pass() {
   const int* J = nl_.j.data();
   ContactHistory* H = nl_.hist.data();
   PairForce* PF = pair_force_.data();
+  const Vec3 g = cfg_.gravity;
 #pragma omp parallel for schedule(dynamic, 256) num_threads(cfg_.threads)
   for (int i = 0; i < n; ++i) {
     const Vec3 xi = X[i], vi = Vv[i], wi = W[i];
     const double ri = Rad[i], mi = Mass[i];
     const int ti = Type[i];
+    // Gravity plus i's own entries, summed here in entry order (the order
+    // of the final reduction, which continues from p_.f / p_.t), so only
+    // the j-side results go through the pair buffer.
+    Vec3 fi = mi * g, tqi{};
     for (int k = off[i]; k < off[i + 1]; ++k) {
       const int j = J[k];
       const Vec3 d = xi - X[j];
@@ -274,12 +319,16 @@ void Simulation::pair_pass() {
       ContactInput in{(1.0 / r) * d, rsum - r, r, ri, rj, mi, Mass[j], vi - Vv[j], wi, W[j]};
       ContactOutput o;
       if (compute_contact_t<kN, kT, kC, kR>(table_.pair(ti, Type[j]), in, dt, h, o)) {
-        pf = {o.f, o.ti, o.tj};
+        pf = {o.f, o.tj};
+        fi += o.f;
+        tqi += o.ti;
       } else {
         pf = PairForce{};
         if (nonzero(h)) h = ContactHistory{};
       }
     }
+    p_.f[i] = fi;
+    p_.t[i] = tqi;
   }
 }
 
@@ -348,17 +397,12 @@ void Simulation::compute_forces(bool final_kick) {
     std::fill(slot_count_.begin(), slot_count_.end(), 0);
   }
 
-  // Fixed-order per-particle reduction: own entries, then transposed
-  // entries, then walls; optionally the closing half kick of the step.
-  const Vec3 g = cfg_.gravity;
+  // Fixed-order per-particle reduction: gravity and own entries (pair_pass),
+  // then transposed entries, then walls; optionally the closing half kick.
   const double h = 0.5 * cfg_.dt;
 #pragma omp parallel for schedule(static) num_threads(cfg_.threads)
   for (int i = 0; i < n; ++i) {
-    Vec3 f = p_.mass[i] * g, t{};
-    for (int k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
-      f += pair_force_[k].f;
-      t += pair_force_[k].ti;
-    }
+    Vec3 f = p_.f[i], t = p_.t[i];  // gravity + own entries, from pair_pass
     for (int q = nl_.t_offset[i]; q < nl_.t_offset[i + 1]; ++q) {
       const PairForce& pf = pair_force_[nl_.t_entry[q]];
       f -= pf.f;

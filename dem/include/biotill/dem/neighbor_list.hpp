@@ -27,6 +27,11 @@ class NeighborList {
   };
   std::vector<Saved> save_history(const Particles& p) const;
   void restore_history(const Particles& p, const std::vector<Saved>& saved);
+  /// build() for particles whose indices have not changed since the last
+  /// build (no reordering, possibly new particles appended): histories are
+  /// carried over by merging each particle's old and new sorted neighbour
+  /// lists, the same result as save_history + restore_history in O(pairs).
+  void rebuild_same_order(const Particles& p, double extra, int threads);
 
   std::size_t num_pairs() const { return j.size(); }
   std::size_t bytes() const;
@@ -35,6 +40,10 @@ class NeighborList {
   std::vector<int> j;                  ///< neighbour index per entry
   std::vector<ContactHistory> hist;    ///< per entry
   std::vector<int> t_offset, t_entry;  ///< entries in which p is the j partner, ascending
+
+ private:
+  std::vector<Saved> save_history(const std::int64_t* id) const;
+  std::vector<std::int64_t> built_ids_;  ///< p.id at the last build (guards rebuild_same_order)
 };
 
 }  // namespace biotill::dem

@@ -97,8 +97,8 @@ class Simulation {
   std::vector<PlaneWall> planes_;
   std::vector<MeshWall> meshes_;
   NeighborList nl_;
-  struct PairForce {
-    Vec3 f, ti, tj;
+  struct PairForce {  // j-side result of one entry (i's side is summed in pair_pass)
+    Vec3 f, tj;
   };
   std::vector<PairForce> pair_force_;
   std::vector<Vec3> x_ref_;  // positions at the last rebuild
