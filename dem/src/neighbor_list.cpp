@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <omp.h>
+
 #include "biotill/common/error.hpp"
 
 namespace biotill::dem {
@@ -81,6 +83,11 @@ std::vector<int> NeighborList::morton_order(const Particles& p, double cell) {
 }
 
 void NeighborList::build(const Particles& p, double extra, int threads) {
+  build_lists(p, extra, threads);
+  hist.assign(j.size(), ContactHistory{});
+}
+
+void NeighborList::build_lists(const Particles& p, double extra, int threads) {
   const int n = int(p.size());
   double rmax = 0;
   for (int i = 0; i < n; ++i) rmax = std::max(rmax, p.radius[i]);
@@ -89,60 +96,78 @@ void NeighborList::build(const Particles& p, double extra, int threads) {
   const int ncell = g.nx * g.ny * g.nz;
 
   // Counting sort of particles into cells (in index order: deterministic).
-  std::vector<int> cell_of(n), cell_start(ncell + 1, 0), cell_list(n);
+  // Work arrays are members: their memory is reused by every rebuild (page
+  // faults on fresh buffers cost as much as the search itself).
+  std::vector<int>& cell_of = scr_.cell_of;
+  std::vector<int>& cell_start = scr_.cell_start;
+  std::vector<int>& cell_list = scr_.cell_list;
+  cell_of.resize(n);
+  cell_list.resize(n);
+  cell_start.assign(ncell + 1, 0);
   for (int i = 0; i < n; ++i) {
     cell_of[i] = g.cell_of(p.x[i]);
     ++cell_start[cell_of[i] + 1];
   }
   for (int c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
   {
-    std::vector<int> fill(cell_start.begin(), cell_start.end() - 1);
+    std::vector<int>& fill = scr_.fill;
+    fill.assign(cell_start.begin(), cell_start.end() - 1);
     for (int i = 0; i < n; ++i) cell_list[fill[cell_of[i]]++] = i;
   }
 
-  // Visits the neighbours j > i of i in a fixed order.
-  auto visit = [&](int i, auto&& fn) {
-    const int c = cell_of[i];
-    const int ix = c % g.nx, iy = (c / g.nx) % g.ny, iz = c / (g.nx * g.ny);
-    const Vec3 xi = p.x[i];
-    const double ri = p.radius[i];
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = iz + dz;
-      if (z < 0 || z >= g.nz) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = iy + dy;
-        if (y < 0 || y >= g.ny) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int x = ix + dx;
-          if (x < 0 || x >= g.nx) continue;
-          const int cc = (z * g.ny + y) * g.nx + x;
-          for (int k = cell_start[cc]; k < cell_start[cc + 1]; ++k) {
+  // Positions and radii in cell order: the distance tests of one particle
+  // read a few contiguous runs instead of scattered particle data.
+  std::vector<Packed>& packed = scr_.packed;
+  packed.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const int i = cell_list[k];
+    packed[k] = {p.x[i].x, p.x[i].y, p.x[i].z, p.radius[i]};
+  }
+
+  // One pass over the 3 x 3 rows of 3 consecutive cells around each
+  // particle, keeping j > i; each thread fills a contiguous block of
+  // particles, so concatenating the blocks in order is thread-count free.
+  offset.assign(n + 1, 0);
+  std::vector<std::vector<int>>& block = scr_.block;
+  if (int(block.size()) < threads) block.resize(threads);
+  int nblocks = 1;
+#pragma omp parallel num_threads(threads)
+  {
+    const int nb = omp_get_num_threads(), b = omp_get_thread_num();
+#pragma omp single
+    nblocks = nb;
+    const int lo = int(std::int64_t(n) * b / nb), hi = int(std::int64_t(n) * (b + 1) / nb);
+    std::vector<int>& out = block[b];
+    out.clear();
+    for (int i = lo; i < hi; ++i) {
+      const std::size_t first = out.size();
+      const int c = cell_of[i];
+      const int ix = c % g.nx, iy = (c / g.nx) % g.ny, iz = c / (g.nx * g.ny);
+      const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, g.nx - 1);
+      const Vec3 xi = p.x[i];
+      const double ri = p.radius[i];
+      for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.nz - 1); ++z)
+        for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.ny - 1); ++y) {
+          const int row = (z * g.ny + y) * g.nx;
+          for (int k = cell_start[row + x0]; k < cell_start[row + x1 + 1]; ++k) {
             const int jj = cell_list[k];
             if (jj <= i) continue;
-            const double cut = ri + p.radius[jj] + extra;
-            if (norm2(xi - p.x[jj]) < cut * cut) fn(jj);
+            const Packed& q = packed[k];
+            const double dx = xi.x - q.x, dy = xi.y - q.y, dz = xi.z - q.z;
+            const double cut = ri + q.r + extra;
+            if (dx * dx + dy * dy + dz * dz < cut * cut) out.push_back(jj);
           }
         }
-      }
+      std::sort(out.begin() + first, out.end());
+      offset[i + 1] = int(out.size() - first);
     }
-  };
-
-  offset.assign(n + 1, 0);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (int i = 0; i < n; ++i) {
-    int cnt = 0;
-    visit(i, [&](int) { ++cnt; });
-    offset[i + 1] = cnt;
   }
   for (int i = 0; i < n; ++i) offset[i + 1] += offset[i];
   j.resize(offset[n]);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (int i = 0; i < n; ++i) {
-    int pos = offset[i];
-    visit(i, [&](int jj) { j[pos++] = jj; });
-    std::sort(j.begin() + offset[i], j.begin() + offset[i + 1]);
+  for (int b = 0; b < nblocks; ++b) {
+    const int lo = int(std::int64_t(n) * b / nblocks);
+    std::copy(block[b].begin(), block[b].end(), j.begin() + offset[lo]);
   }
-  hist.assign(j.size(), ContactHistory{});
   built_ids_ = p.id;
 
   // Transpose: for each particle the entries where it is the j partner.
@@ -150,13 +175,17 @@ void NeighborList::build(const Particles& p, double extra, int threads) {
   for (int jj : j) ++t_offset[jj + 1];
   for (int i = 0; i < n; ++i) t_offset[i + 1] += t_offset[i];
   t_entry.resize(j.size());
-  std::vector<int> fill(t_offset.begin(), t_offset.end() - 1);
+  std::vector<int>& fill = scr_.fill;
+  fill.assign(t_offset.begin(), t_offset.end() - 1);
   for (int k = 0; k < int(j.size()); ++k) t_entry[fill[j[k]]++] = k;
 }
 
 void NeighborList::rebuild_same_order(const Particles& p, double extra, int threads) {
-  std::vector<int> old_off, old_j;
-  std::vector<ContactHistory> old_hist;
+  // The previous lists become the scratch copies (kept as members so that
+  // their memory is reused by the next rebuild instead of re-faulted).
+  std::vector<int>& old_off = old_offset_;
+  std::vector<int>& old_j = old_j_;
+  std::vector<ContactHistory>& old_hist = old_hist_;
   old_off.swap(offset);
   old_j.swap(j);
   old_hist.swap(hist);
@@ -171,14 +200,20 @@ void NeighborList::rebuild_same_order(const Particles& p, double extra, int thre
     restore_history(p, saved);
     return;
   }
-  build(p, extra, threads);
+  build_lists(p, extra, threads);
+  hist.resize(j.size());  // (reused capacity) every entry is written below
+  const int n_new = int(offset.size()) - 1;
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (int i = 0; i < n_old; ++i) {
-    int a = old_off[i];
-    const int a1 = old_off[i + 1];
-    for (int k = offset[i]; k < offset[i + 1] && a < a1; ++k) {
+  for (int i = 0; i < n_new; ++i) {
+    int a = i < n_old ? old_off[i] : 0;
+    const int a1 = i < n_old ? old_off[i + 1] : 0;
+    for (int k = offset[i]; k < offset[i + 1]; ++k) {
       while (a < a1 && old_j[a] < j[k]) ++a;
-      if (a < a1 && old_j[a] == j[k]) hist[k] = old_hist[a++];
+      if (a < a1 && old_j[a] == j[k]) {
+        hist[k] = old_hist[a++];
+      } else {
+        hist[k] = ContactHistory{};
+      }
     }
   }
 }
@@ -237,7 +272,16 @@ void NeighborList::restore_history(const Particles& p, const std::vector<Saved>&
 
 std::size_t NeighborList::bytes() const {
   return (offset.size() + j.size() + t_offset.size() + t_entry.size()) * sizeof(int) +
-         hist.size() * sizeof(ContactHistory) + built_ids_.size() * sizeof(std::int64_t);
+         hist.size() * sizeof(ContactHistory) + built_ids_.size() * sizeof(std::int64_t) +
+         (old_offset_.capacity() + old_j_.capacity()) * sizeof(int) +
+         old_hist_.capacity() * sizeof(ContactHistory) +
+         (scr_.cell_of.capacity() + scr_.cell_start.capacity() + scr_.cell_list.capacity() +
+          scr_.fill.capacity()) * sizeof(int) + scr_.packed.capacity() * sizeof(Packed) +
+         [&] {
+           std::size_t b = 0;
+           for (const auto& v : scr_.block) b += v.capacity() * sizeof(int);
+           return b;
+         }();
 }
 
 }  // namespace biotill::dem

@@ -42,8 +42,19 @@ class NeighborList {
   std::vector<int> t_offset, t_entry;  ///< entries in which p is the j partner, ascending
 
  private:
+  void build_lists(const Particles& p, double extra, int threads);  // all but hist
   std::vector<Saved> save_history(const std::int64_t* id) const;
   std::vector<std::int64_t> built_ids_;  ///< p.id at the last build (guards rebuild_same_order)
+  std::vector<int> old_offset_, old_j_;  ///< rebuild_same_order scratch (capacity reused)
+  std::vector<ContactHistory> old_hist_;
+  struct Packed {  // position and radius, in cell order
+    double x, y, z, r;
+  };
+  struct Scratch {  // build work arrays, kept so that rebuilds reuse their memory
+    std::vector<int> cell_of, cell_start, cell_list, fill;
+    std::vector<Packed> packed;
+    std::vector<std::vector<int>> block;  // per-thread neighbour runs
+  } scr_;
 };
 
 }  // namespace biotill::dem
