@@ -180,7 +180,8 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
   for (int k = 0; k < int(j.size()); ++k) t_entry[fill[j[k]]++] = k;
 }
 
-void NeighborList::rebuild_same_order(const Particles& p, double extra, int threads) {
+void NeighborList::rebuild_keep_history(const Particles& p, double extra, int threads,
+                                        const std::vector<int>* order) {
   // The previous lists become the scratch copies (kept as members so that
   // their memory is reused by the next rebuild instead of re-faulted).
   std::vector<int>& old_off = old_offset_;
@@ -189,9 +190,16 @@ void NeighborList::rebuild_same_order(const Particles& p, double extra, int thre
   old_off.swap(offset);
   old_j.swap(j);
   old_hist.swap(hist);
-  const int n_old = std::min(int(old_off.size()) - 1, int(p.size()));
-  if (n_old > 0 && !std::equal(p.id.begin(), p.id.begin() + n_old, built_ids_.begin())) {
-    // Indices changed behind our back: fall back to matching by ids.
+  const int n = int(p.size());
+  const int n_old = std::max(0, std::min(int(old_off.size()) - 1, int(built_ids_.size())));
+  auto old_index = [&](int k) { return order ? (*order)[k] : k; };  // -1: no old particle
+  bool same = !order || int(order->size()) == n;
+  for (int k = 0; k < n && same; ++k) {
+    const int o = old_index(k);
+    if (o < n_old && built_ids_[o] != p.id[k]) same = false;
+  }
+  if (!same) {
+    // Indices do not match the old list: fall back to matching by ids.
     offset.swap(old_off);
     j.swap(old_j);
     hist.swap(old_hist);
@@ -202,18 +210,29 @@ void NeighborList::rebuild_same_order(const Particles& p, double extra, int thre
   }
   build_lists(p, extra, threads);
   hist.resize(j.size());  // (reused capacity) every entry is written below
-  const int n_new = int(offset.size()) - 1;
+  // Old history of the pair of old indices (a, b): stored in a's list when
+  // a < b, else in b's list oriented for b (vectors negated for a).
+  auto find = [&](int a, int b, ContactHistory& h) {
+    const bool flip = a > b;
+    if (flip) std::swap(a, b);
+    if (b >= n_old) return false;
+    const auto first = old_j.begin() + old_off[a], last = old_j.begin() + old_off[a + 1];
+    const auto it = std::lower_bound(first, last, b);
+    if (it == last || *it != b) return false;
+    h = old_hist[it - old_j.begin()];
+    if (flip) {
+      h.shear = -h.shear;
+      h.roll = -h.roll;
+    }
+    return true;
+  };
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (int i = 0; i < n_new; ++i) {
-    int a = i < n_old ? old_off[i] : 0;
-    const int a1 = i < n_old ? old_off[i + 1] : 0;
+  for (int i = 0; i < n; ++i) {
+    const int a = old_index(i);
     for (int k = offset[i]; k < offset[i + 1]; ++k) {
-      while (a < a1 && old_j[a] < j[k]) ++a;
-      if (a < a1 && old_j[a] == j[k]) {
-        hist[k] = old_hist[a++];
-      } else {
-        hist[k] = ContactHistory{};
-      }
+      ContactHistory h{};
+      if (a < n_old) find(a, old_index(j[k]), h);
+      hist[k] = h;
     }
   }
 }

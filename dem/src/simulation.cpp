@@ -94,12 +94,9 @@ void Simulation::rebuild() {
   if (skin_ <= 0) skin_ = n > 0 ? 0.2 * rmin : 1e-3;
   gap_ = table_.max_gap(rmax);
   const bool reorder = cfg_.reorder_every > 0 && rebuilds_ % cfg_.reorder_every == 0 && n > 1;
-  // Histories follow ids through a reordering; otherwise indices are stable
-  // and a per-particle merge of old and new lists carries them over.
-  const auto saved = reorder ? nl_.save_history(p_) : std::vector<NeighborList::Saved>{};
-
+  std::vector<int> order;  // old index of the particle now at k (histories follow it)
   if (reorder) {
-    const auto order = NeighborList::morton_order(p_, 2 * rmax + skin_ + gap_);
+    order = NeighborList::morton_order(p_, 2 * rmax + skin_ + gap_);
     p_.permute(order);
     std::vector<WallSlot> s(slots_.size());
     std::vector<int> c(n);
@@ -111,12 +108,7 @@ void Simulation::rebuild() {
     slot_count_.swap(c);
     for (int k = 0; k < n; ++k) index_of_id_[p_.id[k]] = k;
   }
-  if (reorder) {
-    nl_.build(p_, skin_ + gap_, cfg_.threads);
-    nl_.restore_history(p_, saved);
-  } else {
-    nl_.rebuild_same_order(p_, skin_ + gap_, cfg_.threads);
-  }
+  nl_.rebuild_keep_history(p_, skin_ + gap_, cfg_.threads, reorder ? &order : nullptr);
   pair_force_.resize(nl_.num_pairs());
   x_ref_ = p_.x;
   for (auto& m : meshes_) m.mark_reference();

@@ -27,11 +27,13 @@ class NeighborList {
   };
   std::vector<Saved> save_history(const Particles& p) const;
   void restore_history(const Particles& p, const std::vector<Saved>& saved);
-  /// build() for particles whose indices have not changed since the last
-  /// build (no reordering, possibly new particles appended): histories are
-  /// carried over by merging each particle's old and new sorted neighbour
-  /// lists, the same result as save_history + restore_history in O(pairs).
-  void rebuild_same_order(const Particles& p, double extra, int threads);
+  /// build() that carries the histories of the previous build over by
+  /// particle index: order[k] = index before the last permutation of the
+  /// particle now at k (nullptr: unchanged; appended particles have none).
+  /// Same result as save_history + permute + build + restore_history, but a
+  /// short sorted-list search per entry instead of a global sort by ids.
+  void rebuild_keep_history(const Particles& p, double extra, int threads,
+                            const std::vector<int>* order = nullptr);
 
   std::size_t num_pairs() const { return j.size(); }
   std::size_t bytes() const;
