@@ -18,7 +18,7 @@ namespace biotill::dem {
 struct SimulationConfig {
   double dt = 1e-5;             ///< s
   Vec3 gravity{0, 0, -9.81};    ///< m/s^2
-  double skin = 0.0;            ///< m Verlet skin; 0 = 0.1 * smallest diameter at first build
+  double skin = 0.0;            ///< m Verlet skin; 0 = 0.25 * smallest diameter at first build
   int threads = 1;              ///< OpenMP threads of every loop
   int reorder_every = 10;       ///< Morton reordering every this many rebuilds (0 = never)
 };
