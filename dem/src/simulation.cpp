@@ -101,13 +101,16 @@ void Simulation::rebuild() {
   if (reorder) {
     order = NeighborList::morton_order(p_, 2 * rmax + skin_ + gap_);
     p_.permute(order);
-    std::vector<WallSlot> s(slots_.size());
+    // Only the first slot_count_ slots of a particle are live: gather them
+    // in the new order, then scatter (no full-size copy of the slot array).
+    std::vector<WallSlot> live;
     std::vector<int> c(n);
     for (int k = 0; k < n; ++k) {
       c[k] = slot_count_[order[k]];
-      for (int q = 0; q < kWallSlots; ++q) s[k * kWallSlots + q] = slots_[order[k] * kWallSlots + q];
+      for (int q = 0; q < c[k]; ++q) live.push_back(slots_[std::size_t(order[k]) * kWallSlots + q]);
     }
-    slots_.swap(s);
+    for (int k = 0, pos = 0; k < n; ++k)
+      for (int q = 0; q < c[k]; ++q) slots_[std::size_t(k) * kWallSlots + q] = live[pos++];
     slot_count_.swap(c);
     for (int k = 0; k < n; ++k) index_of_id_[p_.id[k]] = k;
   }
