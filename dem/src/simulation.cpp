@@ -91,9 +91,9 @@ void Simulation::rebuild() {
     rmin = std::min(rmin, p_.radius[i]);
     rmax = std::max(rmax, p_.radius[i]);
   }
-  // Default skin r_min/2 (= d/4, LIGGGHTS' usual 'neighbor 0.002 bin' for
-  // 4 mm spheres): against 0.2 r_min it halves the rebuilds of a bed cut by a
-  // fast blade for ~20 % more list entries (docs/BENCHMARKS.md, DEM solver).
+  // Default skin r_min/2 (= d/4; 2 mm for 4 mm spheres): against 0.2 r_min
+  // it halves the rebuilds of a bed cut by a fast blade for a few more
+  // non-touching list entries (docs/BENCHMARKS.md, DEM solver).
   if (skin_ <= 0) skin_ = n > 0 ? 0.5 * rmin : 1e-3;
   gap_ = table_.max_gap(rmax);
   const bool reorder = cfg_.reorder_every > 0 && rebuilds_ % cfg_.reorder_every == 0 && n > 1;
