@@ -79,3 +79,45 @@ TEST(DemNeighbor, HistorySurvivesReorderAndRebuild) {
     }
   EXPECT_GT(flipped, 0);  // the reordering really swapped some pairs
 }
+
+// rebuild_keep_history (index carry-over, used by Simulation::rebuild) must
+// give the same histories as the id path above: through a reordering, after
+// particles moved (pairs appear and vanish), and with a particle appended.
+TEST(DemNeighbor, KeepHistoryMatchesIdPath) {
+  Particles p = cloud(800, 9);
+  NeighborList by_index;
+  by_index.build(p, 4e-4, 1);
+  for (int i = 0; i < int(p.size()); ++i)
+    for (int k = by_index.offset[i]; k < by_index.offset[i + 1]; ++k)
+      by_index.hist[k] = {{double(p.id[i]), double(p.id[by_index.j[k]]), 1.0}, {0, 0, 2.0}, 3.0};
+  NeighborList by_id = by_index;
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-6e-4, 6e-4);
+  for (int round = 0; round < 3; ++round) {
+    for (auto& x : p.x) x = x + Vec3{u(rng), u(rng), u(rng)};
+    if (round == 1) p.add(800, {0.025, 0.025, 0.025}, {}, {}, 2e-3, 0, 2600);
+    const auto saved = by_id.save_history(p);
+    std::vector<int> order;
+    if (round != 1) {  // rounds 0 and 2 reorder, round 1 keeps indices
+      order = NeighborList::morton_order(p, 3e-3 * (round + 1));
+      p.permute(order);
+    }
+    by_id.build(p, 4e-4, 2);
+    by_id.restore_history(p, saved);
+    by_index.rebuild_keep_history(p, 4e-4, 2, round != 1 ? &order : nullptr);
+    ASSERT_EQ(by_index.j, by_id.j);
+    ASSERT_EQ(by_index.num_pairs(), by_id.num_pairs());
+    int carried = 0;
+    for (std::size_t k = 0; k < by_id.num_pairs(); ++k) {
+      const ContactHistory &a = by_index.hist[k], &b = by_id.hist[k];
+      EXPECT_EQ(a.shear.x, b.shear.x);
+      EXPECT_EQ(a.shear.y, b.shear.y);
+      EXPECT_EQ(a.shear.z, b.shear.z);
+      EXPECT_EQ(a.roll.z, b.roll.z);
+      EXPECT_EQ(a.plastic, b.plastic);
+      carried += b.plastic == 3.0;
+    }
+    EXPECT_GT(carried, 100);                         // histories really were carried
+    EXPECT_LT(carried, int(by_id.num_pairs()));      // and new pairs start from zero
+  }
+}
