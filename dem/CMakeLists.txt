@@ -46,3 +46,6 @@ biotill_add_library(dem
   DEPS biotill_common biotill_geometry Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # yaml-cpp only in src/deck/ (decks); not exposed by any public header.
 target_link_libraries(biotill_dem PRIVATE yaml-cpp)
+# sqrt and friends without errno: lets the contact kernel use the hardware
+# square root inline; results are bitwise unchanged (no -ffast-math).
+target_compile_options(biotill_dem PRIVATE -fno-math-errno)

@@ -113,26 +113,31 @@ void Simulation::rebuild() {
     rmin = std::min(rmin, p_.radius[i]);
     rmax = std::max(rmax, p_.radius[i]);
   }
-  if (skin_ <= 0) skin_ = n > 0 ? 0.2 * rmin : 1e-3;
+  // Default skin r_min/2 (= d/4; 2 mm for 4 mm spheres): against 0.2 r_min
+  // it halves the rebuilds of a bed cut by a fast blade for a few more
+  // non-touching list entries (docs/BENCHMARKS.md, DEM solver).
+  if (skin_ <= 0) skin_ = n > 0 ? 0.5 * rmin : 1e-3;
   gap_ = table_.max_gap(rmax);
-  const auto saved = nl_.save_history(p_);
-
-  if (cfg_.reorder_every > 0 && rebuilds_ % cfg_.reorder_every == 0 && n > 1) {
-    const auto order = NeighborList::morton_order(p_, 2 * rmax + skin_ + gap_);
+  const bool reorder = cfg_.reorder_every > 0 && rebuilds_ % cfg_.reorder_every == 0 && n > 1;
+  std::vector<int> order;  // old index of the particle now at k (histories follow it)
+  if (reorder) {
+    order = NeighborList::morton_order(p_, 2 * rmax + skin_ + gap_);
     p_.permute(order);
-    std::vector<WallSlot> s(slots_.size());
+    // Only the first slot_count_ slots of a particle are live: gather them
+    // in the new order, then scatter (no full-size copy of the slot array).
+    std::vector<WallSlot> live;
     std::vector<int> c(n);
     for (int k = 0; k < n; ++k) {
       c[k] = slot_count_[order[k]];
-      for (int q = 0; q < kWallSlots; ++q) s[k * kWallSlots + q] = slots_[order[k] * kWallSlots + q];
+      for (int q = 0; q < c[k]; ++q) live.push_back(slots_[std::size_t(order[k]) * kWallSlots + q]);
     }
-    slots_.swap(s);
+    for (int k = 0, pos = 0; k < n; ++k)
+      for (int q = 0; q < c[k]; ++q) slots_[std::size_t(k) * kWallSlots + q] = live[pos++];
     slot_count_.swap(c);
     for (int k = 0; k < n; ++k) index_of_id_[p_.id[k]] = k;
     bodies_.refresh_indices(index_of_id_);
   }
-  nl_.build(p_, skin_ + gap_, cfg_.threads);
-  nl_.restore_history(p_, saved);
+  nl_.rebuild_keep_history(p_, skin_ + gap_, cfg_.threads, reorder ? &order : nullptr);
   pair_force_.resize(nl_.num_pairs());
   index_bonds();
   x_ref_ = p_.x;
@@ -298,11 +303,18 @@ void Simulation::pair_pass() {
   ContactHistory* H = nl_.hist.data();
   PairForce* PF = pair_force_.data();
   const char* BE = bonded_entry_.empty() ? nullptr : bonded_entry_.data();
+  const int* Body = p_.body.data();
+  const Vec3 g = cfg_.gravity;
 #pragma omp parallel for schedule(dynamic, 256) num_threads(cfg_.threads)
   for (int i = 0; i < n; ++i) {
     const Vec3 xi = X[i], vi = Vv[i], wi = W[i];
     const double ri = Rad[i], mi = Mass[i];
     const int ti = Type[i];
+    // Gravity plus i's own entries, summed here in entry order (the order
+    // of the final reduction, which continues from p_.f / p_.t), so only
+    // the j-side results go through the pair buffer.
+    // Clump members: gravity acts on the body (at its centre of mass).
+    Vec3 fi = Body[i] < 0 ? mi * g : Vec3{}, tqi{};
     for (int k = off[i]; k < off[i + 1]; ++k) {
       const int j = J[k];
       const Vec3 d = xi - X[j];
@@ -321,12 +333,16 @@ void Simulation::pair_pass() {
       ContactInput in{(1.0 / r) * d, rsum - r, r, ri, rj, mi, Mass[j], vi - Vv[j], wi, W[j]};
       ContactOutput o;
       if (compute_contact_t<kN, kT, kC, kR>(table_.pair(ti, Type[j]), in, dt, h, o)) {
-        pf = {o.f, o.ti, o.tj};
+        pf = {o.f, o.tj};
+        fi += o.f;
+        tqi += o.ti;
       } else {
         pf = PairForce{};
         if (nonzero(h)) h = ContactHistory{};
       }
     }
+    p_.f[i] = fi;
+    p_.t[i] = tqi;
   }
 }
 
@@ -397,18 +413,12 @@ void Simulation::compute_forces(bool final_kick) {
     std::fill(slot_count_.begin(), slot_count_.end(), 0);
   }
 
-  // Fixed-order per-particle reduction: own entries, then transposed
-  // entries, then walls; optionally the closing half kick of the step.
-  const Vec3 g = cfg_.gravity;
+  // Fixed-order per-particle reduction: gravity and own entries (pair_pass),
+  // then transposed entries, then walls; optionally the closing half kick.
   const double h = 0.5 * cfg_.dt;
 #pragma omp parallel for schedule(static) num_threads(cfg_.threads)
   for (int i = 0; i < n; ++i) {
-    // Clump members: gravity acts on the body (at its centre of mass).
-    Vec3 f = p_.body[i] < 0 ? p_.mass[i] * g : Vec3{}, t{};
-    for (int k = nl_.offset[i]; k < nl_.offset[i + 1]; ++k) {
-      f += pair_force_[k].f;
-      t += pair_force_[k].ti;
-    }
+    Vec3 f = p_.f[i], t = p_.t[i];  // gravity + own entries, from pair_pass
     for (int q = nl_.t_offset[i]; q < nl_.t_offset[i + 1]; ++q) {
       const PairForce& pf = pair_force_[nl_.t_entry[q]];
       f -= pf.f;
@@ -439,7 +449,7 @@ void Simulation::compute_forces(bool final_kick) {
   }
 
   if (bodies_.size() > 0) {
-    bodies_.gather(p_, g, cfg_.threads);
+    bodies_.gather(p_, cfg_.gravity, cfg_.threads);
     if (final_kick) {
       bodies_.kick(cfg_.dt, cfg_.threads);
       bodies_.sync_members(p_, cfg_.threads);

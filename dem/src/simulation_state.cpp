@@ -18,7 +18,7 @@ namespace biotill::dem {
 
 namespace {
 constexpr char kMagic[8] = {'B', 'T', 'D', 'E', 'M', 'C', 'K', '1'};
-constexpr std::uint32_t kVersion = 2, kByteOrder = 0x01020304;
+constexpr std::uint32_t kVersion = 3, kByteOrder = 0x01020304;
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
@@ -100,6 +100,7 @@ void Simulation::save_state(std::ostream& out) const {
   w.put_vec(nl_.hist);
   w.put_vec(nl_.t_offset);
   w.put_vec(nl_.t_entry);
+  w.put_vec(nl_.built_ids());
   w.put_vec(pair_force_);
   w.put_vec(x_ref_);
   w.put_vec(slots_);
@@ -255,6 +256,7 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
   nl.hist = r.get_vec<ContactHistory>("contact histories");
   nl.t_offset = r.get_vec<int>("transposed offsets");
   nl.t_entry = r.get_vec<int>("transposed entries");
+  nl.set_built_ids(r.get_vec<std::int64_t>("neighbour list ids"));
   s.pair_force_ = r.get_vec<PairForce>("pair forces");
   s.x_ref_ = r.get_vec<Vec3>("reference positions");
   s.slots_ = r.get_vec<WallSlot>("wall slots");
@@ -280,6 +282,7 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
     r.mismatch("inconsistent neighbour list");
   for (int jj : nl.j)
     if (jj < 0 || std::size_t(jj) >= n) r.mismatch("neighbour index out of range");
+  if (nl.built_ids().size() > n) r.mismatch("neighbour list ids out of range");
   for (int e : nl.t_entry)
     if (e < 0 || std::size_t(e) >= npairs) r.mismatch("transposed entry out of range");
   if (s.slots_.size() != n * kWallSlots || s.slot_count_.size() != n || s.slot_force_.size() != n * kWallSlots ||

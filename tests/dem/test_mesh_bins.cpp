@@ -33,6 +33,7 @@ std::vector<double> run_sweep(bool brute, int threads, double* mesh_force) {
   c.dt = 4e-6;
   c.threads = threads;
   c.reorder_every = 2;
+  c.skin = 0.4e-3;  // small: several rebuilds (and reorders) in the run
   c.brute_force_mesh_search = brute;
   Simulation sim(table(s), c);
   sim.add_box({0, 0, 0}, {0.06, 0.06, 0.2}, 0);

@@ -27,14 +27,41 @@ class NeighborList {
   };
   std::vector<Saved> save_history(const Particles& p) const;
   void restore_history(const Particles& p, const std::vector<Saved>& saved);
+  /// build() that carries the histories of the previous build over by
+  /// particle index: order[k] = index before the last permutation of the
+  /// particle now at k (nullptr: unchanged; appended particles have none).
+  /// Same result as save_history + permute + build + restore_history, but a
+  /// short sorted-list search per entry instead of a global sort by ids.
+  void rebuild_keep_history(const Particles& p, double extra, int threads,
+                            const std::vector<int>* order = nullptr);
 
   std::size_t num_pairs() const { return j.size(); }
   std::size_t bytes() const;
+
+  /// Particle ids at the last build (rebuild_keep_history matches the old
+  /// lists by index only while they agree); part of a checkpoint.
+  const std::vector<std::int64_t>& built_ids() const { return built_ids_; }
+  void set_built_ids(std::vector<std::int64_t> ids) { built_ids_ = std::move(ids); }
 
   std::vector<int> offset;             ///< size n+1, entries of i: [offset[i], offset[i+1])
   std::vector<int> j;                  ///< neighbour index per entry
   std::vector<ContactHistory> hist;    ///< per entry
   std::vector<int> t_offset, t_entry;  ///< entries in which p is the j partner, ascending
+
+ private:
+  void build_lists(const Particles& p, double extra, int threads);  // all but hist
+  std::vector<Saved> save_history(const std::int64_t* id) const;
+  std::vector<std::int64_t> built_ids_;  ///< p.id at the last build (guards rebuild_same_order)
+  std::vector<int> old_offset_, old_j_;  ///< rebuild_same_order scratch (capacity reused)
+  std::vector<ContactHistory> old_hist_;
+  struct Packed {  // position and radius, in cell order
+    double x, y, z, r;
+  };
+  struct Scratch {  // build work arrays, kept so that rebuilds reuse their memory
+    std::vector<int> cell_of, cell_start, cell_list, fill;
+    std::vector<Packed> packed;
+    std::vector<std::vector<int>> block;  // per-thread neighbour runs
+  } scr_;
 };
 
 }  // namespace biotill::dem

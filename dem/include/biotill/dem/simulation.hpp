@@ -23,7 +23,7 @@ namespace biotill::dem {
 struct SimulationConfig {
   double dt = 1e-5;             ///< s
   Vec3 gravity{0, 0, -9.81};    ///< m/s^2
-  double skin = 0.0;            ///< m Verlet skin; 0 = 0.1 * smallest diameter at first build
+  double skin = 0.0;            ///< m Verlet skin; 0 = 0.25 * smallest diameter at first build
   int threads = 1;              ///< OpenMP threads of every loop
   int reorder_every = 10;       ///< Morton reordering every this many rebuilds (0 = never)
   bool brute_force_mesh_search = false;  ///< test only: every triangle per particle, not the bins
@@ -167,8 +167,8 @@ class Simulation {
   std::vector<PlaneWall> planes_;
   std::vector<MeshWall> meshes_;
   NeighborList nl_;
-  struct PairForce {
-    Vec3 f, ti, tj;
+  struct PairForce {  // j-side result of one entry (i's side is summed in pair_pass)
+    Vec3 f, tj;
   };
   std::vector<PairForce> pair_force_;
   std::vector<Vec3> x_ref_;  // positions at the last rebuild
