@@ -25,6 +25,9 @@ Simulation::Simulation(ContactTable table, SimulationConfig cfg)
   if (!(cfg_.dt > 0)) throw InputError("dt = " + std::to_string(cfg_.dt) + " must be > 0 s");
   if (!(cfg_.skin >= 0)) throw InputError("skin = " + std::to_string(cfg_.skin) + " must be >= 0 m");
   if (cfg_.threads < 1) cfg_.threads = 1;
+  if (cfg_.wall_slots < 1 || cfg_.wall_slots > kMaxWallSlots)
+    throw InputError("wall_slots = " + std::to_string(cfg_.wall_slots) + " must be in 1.." +
+                     std::to_string(kMaxWallSlots));
   skin_ = cfg_.skin;
 }
 
@@ -35,9 +38,9 @@ std::int64_t Simulation::add_sphere(Vec3 x, double radius, int material, Vec3 v,
   const std::int64_t id = std::int64_t(index_of_id_.size());
   p_.add(id, x, v, w, radius, material, table_.material(material).density);
   index_of_id_.push_back(int(p_.size()) - 1);
-  slots_.resize(p_.size() * kWallSlots);
+  slots_.resize(p_.size() * cfg_.wall_slots);
   slot_count_.resize(p_.size(), 0);
-  slot_force_.resize(p_.size() * kWallSlots);
+  slot_force_.resize(p_.size() * cfg_.wall_slots);
   forces_valid_ = false;
   return id;
 }
@@ -129,10 +132,10 @@ void Simulation::rebuild() {
     std::vector<int> c(n);
     for (int k = 0; k < n; ++k) {
       c[k] = slot_count_[order[k]];
-      for (int q = 0; q < c[k]; ++q) live.push_back(slots_[std::size_t(order[k]) * kWallSlots + q]);
+      for (int q = 0; q < c[k]; ++q) live.push_back(slots_[std::size_t(order[k]) * cfg_.wall_slots + q]);
     }
     for (int k = 0, pos = 0; k < n; ++k)
-      for (int q = 0; q < c[k]; ++q) slots_[std::size_t(k) * kWallSlots + q] = live[pos++];
+      for (int q = 0; q < c[k]; ++q) slots_[std::size_t(k) * cfg_.wall_slots + q] = live[pos++];
     slot_count_.swap(c);
     for (int k = 0; k < n; ++k) index_of_id_[p_.id[k]] = k;
     bodies_.refresh_indices(index_of_id_);
@@ -189,9 +192,9 @@ void Simulation::rebuild() {
 // forces). Only touches particle i's data, so it runs inside the parallel
 // particle loop.
 void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
-  const WallSlot* old = &slots_[std::size_t(i) * kWallSlots];
+  const WallSlot* old = &slots_[std::size_t(i) * cfg_.wall_slots];
   const int nold = slot_count_[i];
-  SlotForce* sf = &slot_force_[std::size_t(i) * kWallSlots];
+  SlotForce* sf = &slot_force_[std::size_t(i) * cfg_.wall_slots];
   const Vec3 xi = p_.x[i];
   const double ri = p_.radius[i];
   const double reach = ri + gap_;
@@ -216,8 +219,11 @@ void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
     ContactHistory h = o ? o->h : ContactHistory{};
     ContactOutput res;
     if (!compute_contact(pc, in, cfg_.dt, h, res)) continue;
-    if (nnew >= kWallSlots)
-      throw NumericalError("particle id " + std::to_string(p_.id[i]) + ": too many wall contacts");
+    if (nnew >= cfg_.wall_slots)
+      throw NumericalError("particle id " + std::to_string(p_.id[i]) + ": more than " +
+                           std::to_string(cfg_.wall_slots) +
+                           " simultaneous wall contacts (raise SimulationConfig::wall_slots, deck key "
+                           "neighbour.wall_slots, or use a mesh whose edges are not sampled finer than the particles)");
     out[nnew] = {k, h};
     sf[nnew] = {res.f, res.ti};
     ++nnew;
@@ -271,16 +277,19 @@ void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
                       p_.w[i], {}};
       ContactOutput res;
       if (!compute_contact(pc, in, cfg_.dt, h, res)) continue;
-      if (nnew >= kWallSlots)
-        throw NumericalError("particle id " + std::to_string(p_.id[i]) + ": too many wall contacts");
+      if (nnew >= cfg_.wall_slots)
+        throw NumericalError("particle id " + std::to_string(p_.id[i]) + ": more than " +
+                           std::to_string(cfg_.wall_slots) +
+                           " simultaneous wall contacts (raise SimulationConfig::wall_slots, deck key "
+                           "neighbour.wall_slots, or use a mesh whose edges are not sampled finer than the particles)");
       out[nnew] = {key, h};
       sf[nnew] = {res.f, res.ti};
       // Mesh torque about its pivot: the contact force -F acts at hit.point.
-      wall_torque_[std::size_t(i) * kWallSlots + nnew] = cross(hit.point - mw.pivot(), -res.f);
+      wall_torque_[std::size_t(i) * cfg_.wall_slots + nnew] = cross(hit.point - mw.pivot(), -res.f);
       if (mw.tracks_loads()) {  // Archard sliding speed, surface model as in the kernel (§1.4)
         const double ci = ri - 0.5 * in.delta;
         const Vec3 vt = in.vrel - dot(in.vrel, nrm) * nrm - cross(ci * in.wi, nrm);
-        slot_wear_[std::size_t(i) * kWallSlots + nnew] = std::abs(res.fn) * norm(vt);
+        slot_wear_[std::size_t(i) * cfg_.wall_slots + nnew] = std::abs(res.fn) * norm(vt);
       }
       ++nnew;
     }
@@ -394,7 +403,7 @@ void Simulation::compute_forces(bool final_kick) {
         slot_count_[i] = 0;
         continue;
       }
-      WallSlot fresh[kWallSlots];
+      WallSlot fresh[kMaxWallSlots];
       int nnew = 0;
       try {
         wall_contacts(i, fresh, nnew);
@@ -405,7 +414,7 @@ void Simulation::compute_forces(bool final_kick) {
           failure = e.what();
         }
       }
-      std::copy(fresh, fresh + nnew, &slots_[std::size_t(i) * kWallSlots]);
+      std::copy(fresh, fresh + nnew, &slots_[std::size_t(i) * cfg_.wall_slots]);
       slot_count_[i] = nnew;
     }
     if (failed) throw NumericalError(failure);
@@ -437,8 +446,8 @@ void Simulation::compute_forces(bool final_kick) {
       }
     const int ns = slot_count_[i];
     for (int q = 0; q < ns; ++q) {
-      f += slot_force_[std::size_t(i) * kWallSlots + q].f;
-      t += slot_force_[std::size_t(i) * kWallSlots + q].torque;
+      f += slot_force_[std::size_t(i) * cfg_.wall_slots + q].f;
+      t += slot_force_[std::size_t(i) * cfg_.wall_slots + q].torque;
     }
     p_.f[i] = f;
     p_.t[i] = t;
@@ -468,7 +477,7 @@ void Simulation::compute_forces(bool final_kick) {
       Vec3* acc = &part[std::size_t(b) * nw];
       for (int i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
         for (int q = 0; q < slot_count_[i]; ++q) {
-          const std::size_t s = std::size_t(i) * kWallSlots + q;
+          const std::size_t s = std::size_t(i) * cfg_.wall_slots + q;
           const std::int64_t key = slots_[s].key;
           if (key < np) {
             acc[key] -= slot_force_[s].f;

@@ -21,7 +21,7 @@ void Simulation::mesh_loads_pass(bool integrate) {
   const std::int64_t np = std::int64_t(planes_.size());
   for (int i = 0; i < n; ++i)
     for (int q = 0; q < slot_count_[i]; ++q) {
-      const std::size_t s = std::size_t(i) * kWallSlots + q;
+      const std::size_t s = std::size_t(i) * cfg_.wall_slots + q;
       const std::int64_t key = slots_[s].key;
       if (key < np) continue;
       MeshWall& mw = meshes_[std::size_t((key >> 32) - 1)];

@@ -39,6 +39,7 @@ void Simulation::save_state(std::ostream& out) const {
   w.put(cfg_.gravity);
   w.put(std::int32_t(table_.num_types()));
   w.put(std::int32_t(cfg_.reorder_every));
+  w.put(std::int32_t(cfg_.wall_slots));
   w.put(std::uint64_t(planes_.size()));
   w.put(std::uint64_t(meshes_.size()));
   // Scalars.
@@ -164,6 +165,7 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
   if (!same_bits(r.get<Vec3>("gravity"), cfg_.gravity)) r.mismatch("different gravity");
   if (r.get<std::int32_t>("material count") != table_.num_types()) r.mismatch("different number of materials");
   if (r.get<std::int32_t>("reorder_every") != cfg_.reorder_every) r.mismatch("different reorder_every");
+  if (r.get<std::int32_t>("wall_slots") != cfg_.wall_slots) r.mismatch("different wall_slots");
   if (r.get<std::uint64_t>("plane count") != planes_.size()) r.mismatch("different number of plane walls");
   if (r.get<std::uint64_t>("mesh count") != meshes_.size()) r.mismatch("different number of meshes");
 
@@ -285,8 +287,8 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
   if (nl.built_ids().size() > n) r.mismatch("neighbour list ids out of range");
   for (int e : nl.t_entry)
     if (e < 0 || std::size_t(e) >= npairs) r.mismatch("transposed entry out of range");
-  if (s.slots_.size() != n * kWallSlots || s.slot_count_.size() != n || s.slot_force_.size() != n * kWallSlots ||
-      (!s.wall_torque_.empty() && s.wall_torque_.size() != n * kWallSlots))
+  if (s.slots_.size() != n * cfg_.wall_slots || s.slot_count_.size() != n || s.slot_force_.size() != n * cfg_.wall_slots ||
+      (!s.wall_torque_.empty() && s.wall_torque_.size() != n * cfg_.wall_slots))
     r.mismatch("wall slot arrays of the wrong size");
   if (!s.bonds_.empty() && (s.bond_force_.size() != s.bonds_.size() || !csr_ok(s.bond_off_, n, s.bond_ref_.size()) ||
                             (built && s.bonded_entry_.size() != npairs)))
@@ -296,7 +298,7 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
   for (const Bond& bd : s.bonds_)
     if (bd.entry >= 0 && std::size_t(bd.entry) >= npairs) r.mismatch("bond entry out of range");
   for (int c : s.slot_count_)
-    if (c < 0 || c > kWallSlots) r.mismatch("wall slot count out of range");
+    if (c < 0 || c > cfg_.wall_slots) r.mismatch("wall slot count out of range");
   if (!s.cand_off_.empty() && !csr_ok(s.cand_off_, n, s.cand_.size())) r.mismatch("inconsistent wall candidates");
   for (std::int64_t key : s.cand_) {
     const bool plane = key >= 0 && key < std::int64_t(planes_.size());

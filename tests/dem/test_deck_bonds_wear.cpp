@@ -159,7 +159,7 @@ TEST(DeckBonds, FormationGapAlsoBondsFaceDiagonals) {
     build_simulation(parsed(text));
     ADD_FAILURE() << "no error for a formation gap wider than the skin";
   } catch (const biotill::InputError& e) {
-    EXPECT_HAS(std::string(e.what()), "key 'bonds[0].formation_gap': 0.003500 m exceeds the neighbour skin 0.000800 m");
+    EXPECT_HAS(std::string(e.what()), "key 'bonds[0].formation_gap': 0.003500 m exceeds the neighbour skin 0.002000 m");
   }
   const Deck d = parsed("neighbour: {skin: 0.004}\n" + text);
   EXPECT_EQ(d.bonds[0].formation_gap_m, 0.0035);

@@ -26,6 +26,7 @@ std::unique_ptr<Simulation> build_simulation(const Deck& d) {
   cfg.dt = d.dt_s;
   cfg.gravity = d.gravity;
   cfg.skin = d.skin_m;
+  cfg.wall_slots = d.wall_slots;
   cfg.threads = d.threads;
   auto sim = std::make_unique<Simulation>(std::move(table), cfg);
 
@@ -106,7 +107,7 @@ std::unique_ptr<Simulation> build_simulation(const Deck& d) {
   // gap would silently miss pairs.
   const double rmin = sim->min_radius();
   const double touch = std::isfinite(rmin) ? 1e-6 * rmin : 0.0;
-  const double skin = d.skin_m > 0 ? d.skin_m : 0.2 * rmin;
+  const double skin = d.skin_m > 0 ? d.skin_m : 0.5 * rmin;  // the engine's default skin
   for (std::size_t k = 0; k < d.bonds.size(); ++k) {
     const DeckBond& b = d.bonds[k];
     if (b.formation_gap_m + touch > skin)

@@ -339,6 +339,10 @@ Deck parse_deck(const std::string& text, const std::string& name) {
     const YAML::Node nb = root["neighbour"] ? root["neighbour"] : YAML::Node(YAML::NodeType::Map);
     d.skin_m = r.number(nb, top.key("neighbour"), "skin");
     if (d.skin_m < 0) r.fail(nb["skin"], top.key("neighbour").key("skin"), "must be >= 0 m");
+    d.wall_slots = int(r.integer(nb, top.key("neighbour"), "wall_slots"));
+    if (d.wall_slots < 1 || d.wall_slots > Simulation::kMaxWallSlots)
+      r.fail(nb["wall_slots"], top.key("neighbour").key("wall_slots"),
+             "must be in 1.." + std::to_string(Simulation::kMaxWallSlots));
     const YAML::Node out = root["outputs"] ? root["outputs"] : YAML::Node(YAML::NodeType::Map);
     const Where wo = top.key("outputs");
     d.outputs.timeseries_interval_s = r.number(out, wo, "timeseries_interval");

@@ -117,6 +117,7 @@ struct Deck {
   double dt_s = 0;                 ///< resolved time step, s
   double rayleigh_time_s = 0;      ///< of the smallest particle, s
   double skin_m = 0;               ///< 0 = engine default
+  int wall_slots = 6;              ///< simultaneous wall contacts per particle (SimulationConfig::wall_slots)
   std::vector<Material> materials; ///< index = material type id
   std::vector<DeckContact> contacts;
   std::vector<DeckTemplate> templates;

@@ -27,9 +27,12 @@ struct SimulationConfig {
   int threads = 1;              ///< OpenMP threads of every loop
   int reorder_every = 10;       ///< Morton reordering every this many rebuilds (0 = never)
   bool brute_force_mesh_search = false;  ///< test only: every triangle per particle, not the bins
+  /// Simultaneous wall contacts a particle may have (1..kMaxWallSlots). A
+  /// particle on a mesh edge sampled finer than its size touches one vertex or
+  /// edge per segment (blade meshes: up to ~12); memory grows ~150 B per slot.
+  int wall_slots = 6;
 };
 
-/// One wall contact of one particle; kept across steps with its history.
 /// A parallel bond between particles a and b (ids), see contact/parallel_bond.hpp.
 struct Bond {
   std::int64_t a = -1, b = -1;
@@ -38,6 +41,7 @@ struct Bond {
   int entry = -1;  ///< neighbour-list entry of the pair (-1: not listed), set at rebuild
 };
 
+/// One wall contact of one particle; kept across steps with its history.
 struct WallSlot {
   std::int64_t key = -1;  ///< plane k: k; mesh m triangle t: ((m+1) << 32) | t
   ContactHistory h;
@@ -45,7 +49,7 @@ struct WallSlot {
 
 class Simulation {
  public:
-  static constexpr int kWallSlots = 6;  ///< max simultaneous wall contacts per particle
+  static constexpr int kMaxWallSlots = 32;  ///< upper bound of SimulationConfig::wall_slots
 
   Simulation(ContactTable table, SimulationConfig cfg);
 
@@ -173,7 +177,7 @@ class Simulation {
   std::vector<PairForce> pair_force_;
   std::vector<Vec3> x_ref_;  // positions at the last rebuild
   std::vector<int> index_of_id_;
-  // Wall contacts: kWallSlots per particle, with per-slot results.
+  // Wall contacts: cfg_.wall_slots per particle, with per-slot results.
   std::vector<WallSlot> slots_;
   std::vector<int> slot_count_;
   struct SlotForce {
