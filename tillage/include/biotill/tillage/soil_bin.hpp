@@ -1,0 +1,97 @@
+#pragma once
+// Soil-bin preparation: a box bin filled layer by layer with a preset's
+// particles (seeded random insertion, loosely, to the target mass), settled
+// under gravity, trimmed to the working depth, optionally cached on disk.
+// SI units. See docs/tillage.md.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "biotill/dem/simulation.hpp"
+#include "biotill/tillage/presets.hpp"
+
+namespace biotill::tillage {
+
+/// When a bed counts as settled (checked every check_interval after min_time).
+struct SettleCriteria {
+  enum class Mode {
+    kinetic,   ///< seed 003: every particle slower than max_speed and total KE below max_kinetic_energy
+    contacts   ///< seed 000: the contact count stopped rising (rise <= contact_rise over one interval)
+  };
+  Mode mode = Mode::kinetic;
+  double check_interval = 0.02;     ///< s
+  double min_time = 0.1;            ///< s
+  double max_time = 5.0;            ///< s; not settled by then: NumericalError
+  double max_speed = 0.05;          ///< m/s (seed 003)
+  double max_kinetic_energy = 0.01; ///< J (seed 003)
+  double contact_rise = 0.002;      ///< relative rise per interval (contacts mode)
+};
+
+struct BinSpec {
+  std::string preset = "yrd-loam";
+  Scale scale = Scale::quick;
+  std::optional<BinSize> size;      ///< overrides the preset's bin
+  double radius_scale = 1.0;        ///< extra factor on the preset's nominal radius (tiny test beds)
+  std::uint64_t seed = 1;
+  double overfill = 0.15;           ///< fill mass = target * (1 + overfill), trimmed afterwards
+  double insert_solid_fraction = 0.22; ///< loose random insertion (jams near 0.38), then settle
+  double default_solid_fraction = 0.55;  ///< bulk target where the paper gives no bulk density
+  double dt_fraction = 0.2;         ///< of the Rayleigh time (EDEM default), capped by the hysteretic period
+  SettleCriteria settle;
+  int threads = 1;
+};
+
+struct BedParticle {
+  dem::Vec3 x;        ///< centre, m
+  double radius = 0;  ///< m
+  int material = 0;
+};
+
+struct SoilBed {
+  SoilPreset preset;                 ///< with the radius scale applied
+  BinSize size;                      ///< surface at z = size.depth, floor z = 0, x in [0, L], y in [0, W]
+  double dt = 0;                     ///< s, the step used for settling
+  std::vector<BedParticle> particles;
+  double settle_time = 0;            ///< s simulated until settled (both stages)
+  std::size_t contacts = 0;          ///< at the end of settling
+  double kinetic_energy = 0;         ///< J at the end of settling
+  double bulk_density = 0;           ///< kg/m^3 achieved: particle mass / (L W depth)
+  std::string key;                   ///< cache key (hex)
+  bool from_cache = false;
+};
+
+/// Hex FNV-1a-64 of everything that defines the bed (preset values, scale,
+/// size, radius scale, seed, fill and settle settings, dt, engine version).
+std::string bed_key(const BinSpec& spec);
+
+/// Time step for a preset: dt_fraction * Rayleigh time of the smallest
+/// particle, capped at 1/20 of the hysteretic-spring K_2 period, s.
+double bed_time_step(const SoilPreset& p, double dt_fraction);
+
+/// Prepares (or, with a cache_dir, loads) the bed. InputError for bad specs,
+/// NumericalError when it does not settle within settle.max_time.
+SoilBed prepare_bed(const BinSpec& spec, const std::filesystem::path& cache_dir = {});
+
+/// A simulation holding the bed: the preset's contact table, floor and four
+/// side planes (tool material), the particles at rest, bonds formed between
+/// touching particles of bonded layers. `dt` 0 = bed.dt.
+std::unique_ptr<dem::Simulation> bed_simulation(const SoilBed& bed, double dt = 0, int threads = 1);
+
+namespace detail {
+/// Compact bed file (magic, counts, metadata, particles, FNV checksum).
+std::string encode_bed(const SoilBed& bed);
+/// Fills particles and metadata; false for a foreign, truncated or corrupt file.
+bool decode_bed(const std::string& data, SoilBed& bed);
+std::uint64_t fnv1a(const std::string& s);
+/// Whole file as bytes; IoError when it cannot be read.
+std::string read_cache_file(const std::filesystem::path& f);
+/// Atomic write (temp + rename; concurrent writers of one key write the same bytes).
+void write_cache_file(const std::filesystem::path& f, const std::string& data);
+/// The canonical text that bed_key hashes.
+std::string bed_key_text(const BinSpec& spec);
+}  // namespace detail
+
+}  // namespace biotill::tillage

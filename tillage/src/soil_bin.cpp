@@ -1,0 +1,254 @@
+// Soil-bin preparation (docs/tillage.md "Bin preparation"): fill loosely
+// layer by layer, settle under gravity (seed 000: contacts stop rising; seed
+// 003: speed < 0.05 m/s and KE < 0.01 J), trim to the working depth (seed 000
+// cuts 800 mm to 250 mm), settle again and trim once more, so that no particle
+// top lies above the surface in the stored bed.
+#include "biotill/tillage/soil_bin.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "biotill/common/error.hpp"
+#include "biotill/dem/insertion.hpp"
+#include "biotill/dem/rng.hpp"
+#include "biotill/dem/timestep.hpp"
+
+namespace biotill::tillage {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+void check(bool ok, const std::string& key, double v, const std::string& what) {
+  if (!ok) throw InputError("soil bin: " + key + " = " + std::to_string(v) + " " + what);
+}
+
+SoilPreset scaled_preset(const BinSpec& s) {
+  SoilPreset p = soil_preset(s.preset, s.scale);
+  check(s.radius_scale > 0 && std::isfinite(s.radius_scale), "radius_scale", s.radius_scale, "must be > 0");
+  p.nominal_radius *= s.radius_scale;
+  for (auto& inc : p.inclusions) inc.nominal_radius *= s.radius_scale;
+  return p;
+}
+
+BinSize bin_size(const BinSpec& s, const SoilPreset& p) {
+  BinSize b = s.size ? *s.size : p.bin;
+  const double dmax = 2 * p.nominal_radius * dem::max_factor(p.size);
+  check(b.length >= 4 * dmax, "bin length", b.length, "m must hold at least 4 particle diameters");
+  check(b.width >= 4 * dmax, "bin width", b.width, "m must hold at least 4 particle diameters");
+  check(b.depth >= 3 * dmax, "bin depth", b.depth, "m must hold at least 3 particle diameters");
+  return b;
+}
+
+void validate_spec(const BinSpec& s) {
+  check(s.overfill >= 0 && s.overfill <= 2, "overfill", s.overfill, "must be in [0, 2]");
+  check(s.insert_solid_fraction > 0 && s.insert_solid_fraction <= 0.35, "insert_solid_fraction",
+        s.insert_solid_fraction, "must be in (0, 0.35] (random insertion jams near 0.38)");
+  check(s.default_solid_fraction > 0 && s.default_solid_fraction < 0.74, "default_solid_fraction",
+        s.default_solid_fraction, "must be in (0, 0.74)");
+  check(s.dt_fraction > 0 && s.dt_fraction <= 1, "dt_fraction", s.dt_fraction, "must be in (0, 1]");
+  const auto& c = s.settle;
+  check(c.check_interval > 0, "settle.check_interval", c.check_interval, "must be > 0 s");
+  check(c.min_time >= 0, "settle.min_time", c.min_time, "must be >= 0 s");
+  check(c.max_time > c.min_time, "settle.max_time", c.max_time, "must exceed settle.min_time");
+  check(c.max_speed > 0, "settle.max_speed", c.max_speed, "must be > 0 m/s");
+  check(c.max_kinetic_energy > 0, "settle.max_kinetic_energy", c.max_kinetic_energy, "must be > 0 J");
+  check(c.contact_rise >= 0, "settle.contact_rise", c.contact_rise, "must be >= 0");
+}
+
+// Runs until the criteria hold; returns the simulated time.
+double settle(dem::Simulation& sim, const SettleCriteria& c, const std::string& stage) {
+  const long k = std::max(1L, long(std::lround(c.check_interval / sim.dt())));
+  const double t0 = sim.time();
+  std::size_t last_contacts = 0;
+  bool have_last = false;
+  while (true) {
+    sim.run(k);
+    const double t = sim.time() - t0;
+    const auto& p = sim.particles();
+    double vmax2 = 0;
+    for (const auto& v : p.v) vmax2 = std::max(vmax2, dot(v, v));
+    const std::size_t contacts = sim.num_contacts();
+    bool ok = false;
+    if (t >= c.min_time) {
+      if (c.mode == SettleCriteria::Mode::kinetic) {
+        ok = std::sqrt(vmax2) < c.max_speed && sim.kinetic_energy() < c.max_kinetic_energy;
+      } else {
+        // A bed resting under gravity has more contacts than particles; the
+        // free-fall start (no contacts, no rise) must not count as settled.
+        ok = have_last && contacts >= p.size() && double(contacts) <= double(last_contacts) * (1 + c.contact_rise);
+      }
+    }
+    if (ok) return t;
+    if (t >= c.max_time)
+      throw NumericalError("soil bin " + stage + ": not settled after " + std::to_string(t) +
+                           " s (max speed " + std::to_string(std::sqrt(vmax2)) + " m/s, kinetic energy " +
+                           std::to_string(sim.kinetic_energy()) + " J, " + std::to_string(contacts) +
+                           " contacts); raise settle.max_time");
+    last_contacts = contacts;
+    have_last = true;
+  }
+}
+
+// Particles whose top lies at or below the surface, in id order.
+std::vector<BedParticle> trimmed(const dem::Simulation& sim, double surface) {
+  const auto& p = sim.particles();
+  std::vector<BedParticle> out;
+  for (std::size_t id = 0; id < p.size(); ++id) {
+    const int i = sim.index_of(std::int64_t(id));
+    if (p.x[i].z + p.radius[i] <= surface) out.push_back({p.x[i], p.radius[i], p.type[i]});
+  }
+  return out;
+}
+
+std::unique_ptr<dem::Simulation> make_sim(const SoilPreset& preset, const BinSize& b, double dt,
+                                          const std::vector<BedParticle>& ps, int threads) {
+  dem::SimulationConfig cfg;
+  cfg.dt = dt;
+  cfg.threads = threads;
+  auto sim = std::make_unique<dem::Simulation>(contact_table(preset), cfg);
+  const int wall = preset.tool_material;
+  // Floor and four sides; the top stays open (the blade enters from x < 0
+  // above the surface, planes act on particles only).
+  sim->add_plane({{0, 0, 0}, {0, 0, 1}, wall, {}});
+  sim->add_plane({{0, 0, 0}, {1, 0, 0}, wall, {}});
+  sim->add_plane({{b.length, 0, 0}, {-1, 0, 0}, wall, {}});
+  sim->add_plane({{0, 0, 0}, {0, 1, 0}, wall, {}});
+  sim->add_plane({{0, b.width, 0}, {0, -1, 0}, wall, {}});
+  for (const auto& q : ps) sim->add_sphere(q.x, q.radius, q.material);
+  return sim;
+}
+
+double particle_mass(const SoilPreset& p, const BedParticle& q) {
+  return p.materials.at(q.material).density * 4.0 / 3.0 * kPi * q.radius * q.radius * q.radius;
+}
+
+// Loose random fill: each layer's mass (bulk density x its thickness, the top
+// layer + overfill) in its own slab at insert_solid_fraction, slabs stacked
+// from the floor up in layer order (bottom layer first).
+std::vector<BedParticle> fill(const BinSpec& s, const SoilPreset& p, const BinSize& b) {
+  std::vector<BedParticle> out;
+  double cursor = 0;
+  const int nl = int(p.layers.size());
+  for (int k = nl - 1; k >= 0; --k) {
+    const SoilLayer& L = p.layers[k];
+    const dem::Material& m = p.materials.at(L.material);
+    const double z_hi = b.depth - L.top;
+    const double z_lo = k == nl - 1 ? 0.0 : std::max(0.0, b.depth - L.bottom);
+    if (z_hi <= z_lo) continue;
+    const double bulk = p.bulk_density > 0 ? p.bulk_density : s.default_solid_fraction * m.density;
+    double mass = bulk * b.length * b.width * ((z_hi - z_lo) + (k == 0 ? s.overfill * b.depth : 0.0));
+    const double h = mass / (m.density * s.insert_solid_fraction * b.length * b.width);
+    const dem::Region region = dem::Region::box({0, 0, cursor}, {b.length, b.width, cursor + h});
+    cursor += h;
+    std::vector<dem::InsertedSphere> layer;
+    for (std::size_t j = 0; j < p.inclusions.size(); ++j) {
+      const Inclusion& inc = p.inclusions[j];
+      if (inc.layer != L.name) continue;
+      const double vmean = 4.0 / 3.0 * kPi * std::pow(p.nominal_radius, 3) * dem::mean_cube_factor(p.size);
+      dem::InsertionSpec is;
+      is.region = region;
+      is.size = inc.size;
+      is.nominal_radius = inc.nominal_radius;
+      is.count = std::max(1L, long(std::lround(inc.count_fraction * mass / (m.density * vmean))));
+      is.seed = dem::mix_seed(s.seed, 1000 + 10 * k + j);
+      is.what = "soil bin " + inc.name + " in layer " + L.name;
+      const auto stones = dem::insert_spheres(is, layer);
+      const double rho_i = p.materials.at(inc.material).density;
+      for (const auto& q : stones) {
+        out.push_back({q.x, q.radius, inc.material});
+        mass -= rho_i * 4.0 / 3.0 * kPi * q.radius * q.radius * q.radius;
+      }
+      layer.insert(layer.end(), stones.begin(), stones.end());
+    }
+    dem::InsertionSpec is;
+    is.region = region;
+    is.size = p.size;
+    is.nominal_radius = p.nominal_radius;
+    is.target_mass = std::max(mass, 1e-12);
+    is.density = m.density;
+    is.seed = dem::mix_seed(s.seed, k);
+    is.what = "soil bin layer " + L.name;
+    const auto soil = dem::insert_spheres(is, layer);
+    for (const auto& q : soil) out.push_back({q.x, q.radius, L.material});
+  }
+  return out;
+}
+}  // namespace
+
+double bed_time_step(const SoilPreset& p, double dt_fraction) {
+  double rmin = p.nominal_radius * dem::min_factor(p.size);
+  for (const auto& inc : p.inclusions) rmin = std::min(rmin, inc.nominal_radius * dem::min_factor(inc.size));
+  double dt = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < int(p.materials.size()); ++k) {
+    if (k == p.tool_material) continue;
+    const auto& m = p.materials[k];
+    dt = std::min(dt, dem::rayleigh_time_step(rmin, m.density, m.youngs_modulus, m.poisson_ratio, dt_fraction));
+  }
+  // Hysteretic spring (seed 004 eqs 3-4): K_2 = 5 R* Y / e^2; for a pair of
+  // equal spheres and for a sphere on a wall K_2/m* = 5 r Y / (e^2 m), largest
+  // at the smallest radius. 20 steps per K_2 period.
+  auto hyst = [&](const dem::ContactModelSpec& s, int a, int b) {
+    if (s.normal != dem::NormalModel::hysteretic_spring) return;
+    const auto& ma = p.materials[a];
+    const double Y = std::min(ma.yield_strength, p.materials[b].yield_strength);
+    const double mass = ma.density * 4.0 / 3.0 * kPi * rmin * rmin * rmin;
+    const double w = std::sqrt(5 * rmin * Y / (s.restitution * s.restitution * mass));
+    if (w > 0) dt = std::min(dt, 2 * kPi / w / 20);
+  };
+  for (int a = 0; a < int(p.materials.size()); ++a)
+    for (int b = 0; b < int(p.materials.size()); ++b) {
+      if (a == p.tool_material) continue;
+      const dem::ContactModelSpec* s = &p.default_law;
+      for (const auto& l : p.laws)
+        if ((l.a == a && l.b == b) || (l.a == b && l.b == a)) s = &l.spec;
+      hyst(*s, a, b);
+    }
+  return dt;
+}
+
+SoilBed prepare_bed(const BinSpec& spec, const std::filesystem::path& cache_dir) {
+  validate_spec(spec);
+  SoilBed bed;
+  bed.preset = scaled_preset(spec);
+  bed.size = bin_size(spec, bed.preset);
+  bed.dt = bed_time_step(bed.preset, spec.dt_fraction);
+  bed.key = bed_key(spec);
+  const std::filesystem::path file = cache_dir.empty() ? std::filesystem::path{} : cache_dir / ("bed-" + bed.key + ".bin");
+  if (!file.empty() && std::filesystem::exists(file)) {
+    std::string data = detail::read_cache_file(file);
+    if (detail::decode_bed(data, bed)) {
+      bed.from_cache = true;
+      return bed;
+    }
+  }
+  auto sim = make_sim(bed.preset, bed.size, bed.dt, fill(spec, bed.preset, bed.size), spec.threads);
+  bed.settle_time = settle(*sim, spec.settle, "settling");
+  auto first = trimmed(*sim, bed.size.depth);
+  sim = make_sim(bed.preset, bed.size, bed.dt, first, spec.threads);
+  SettleCriteria again = spec.settle;
+  again.min_time = std::min(again.min_time, 2 * again.check_interval);
+  bed.settle_time += settle(*sim, again, "settling after trimming");
+  bed.contacts = sim->num_contacts();
+  bed.kinetic_energy = sim->kinetic_energy();
+  bed.particles = trimmed(*sim, bed.size.depth);
+  double mass = 0;
+  for (const auto& q : bed.particles) mass += particle_mass(bed.preset, q);
+  bed.bulk_density = mass / (bed.size.length * bed.size.width * bed.size.depth);
+  if (!file.empty()) detail::write_cache_file(file, detail::encode_bed(bed));
+  return bed;
+}
+
+std::unique_ptr<dem::Simulation> bed_simulation(const SoilBed& bed, double dt, int threads) {
+  auto sim = make_sim(bed.preset, bed.size, dt > 0 ? dt : bed.dt, bed.particles, threads);
+  if (bed.preset.bond) {
+    const int type = sim->add_bond_type(*bed.preset.bond);
+    // EDEM forms bonds between particles within the contact radius at the
+    // bond formation time; here: surfaces closer than 10 % of a nominal radius.
+    for (const auto& L : bed.preset.layers)
+      if (L.bonded) sim->bond_touching(type, 0.1 * bed.preset.nominal_radius, L.material, L.material);
+  }
+  return sim;
+}
+
+}  // namespace biotill::tillage
