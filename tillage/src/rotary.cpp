@@ -37,13 +37,19 @@ Rotation rotation_from_name(const std::string& name) {
   throw InputError("rotation '" + name + "' is not known (valid: forward, reverse)");
 }
 
-geometry::TriMesh blade_mesh(const std::string& type_or_path) {
+std::vector<std::string> dem_blade_settings() { return {"bevel=off", "bend_step=15"}; }
+
+geometry::TriMesh blade_mesh(const std::string& type_or_path, const std::vector<std::string>& settings) {
   const auto types = blades::blade_types();
   if (std::find(types.begin(), types.end(), type_or_path) != types.end()) {
     if (type_or_path == "bionic")
       throw InputError("blade 'bionic' needs claw curves: write it with `biotill blade` and pass the mesh file");
-    return blades::build_blade(type_or_path, blades::blade_params(type_or_path)).mesh;
+    blades::Params p = blades::blade_params(type_or_path);
+    for (const auto& a : settings) p.assign(a);
+    return blades::build_blade(type_or_path, p).mesh;
   }
+  if (!settings.empty())
+    throw InputError("blade '" + type_or_path + "': parameter settings apply to blade types, not to mesh files");
   if (!std::filesystem::exists(type_or_path)) {
     std::string valid;
     for (const auto& t : types) valid += (valid.empty() ? "" : ", ") + t;
@@ -92,14 +98,31 @@ RotaryResult plan_rotary(const SoilBed& bed, const RotarySpec& s) {
   if (r.speed_ratio <= 1)
     r.warnings.push_back("speed ratio lambda = R w / v = " + std::to_string(r.speed_ratio) +
                          " <= 1: the tip never moves backward, the blade pushes the soil like a wheel");
-  // Start with the blade circle a margin before the front wall (x = 0).
-  r.start_x = -R - s.entry_margin;
-  r.t_entry = s.entry_margin / s.speed;
-  r.t_steady = r.t_entry + T;
-  r.t_end = r.t_steady + s.steady_revolutions * T;
-  // Half-chord of the circle at the surface: how far ahead of the shaft the
-  // blade cuts; the cut front must stay one radius inside the back wall.
+  // Start where the blade circle meets the surface a margin before the front
+  // wall (x = 0): x0 = -(chord + margin), chord = sqrt(R^2 - (R - h)^2) the
+  // half-chord at the surface, so no part of the blade is in the soil at t = 0.
   const double chord = std::sqrt(R * R - (R - s.depth) * (R - s.depth));
+  r.start_x = -chord - s.entry_margin;
+  // First soil contact of the tip (x = x0 + v t + R cos wt, z = z_s - R sin wt
+  // in x >= 0, z <= surface), scanned at T/3600 up to the time the shaft
+  // itself reaches the wall plus one revolution.
+  const double tmax = (chord + s.entry_margin + R) / s.speed + T;
+  r.t_entry = -1;
+  for (double t = 0; t <= tmax; t += T / 3600) {
+    const double xt = r.start_x + s.speed * t + R * std::cos(r.omega * t);
+    const double zt = r.shaft_height - R * std::sin(r.omega * t);
+    if (xt >= 0 && zt <= surface) {
+      r.t_entry = t;
+      break;
+    }
+  }
+  if (r.t_entry < 0) throw NumericalError("rotary test: the blade tip never enters the soil (internal)");
+  // The first bite is partial (it starts at the wall): skip it. The window
+  // starts half a revolution after the first contact, when the tip is out of
+  // the soil, and holds the next steady_revolutions whole bites.
+  r.t_steady = r.t_entry + 0.5 * T;
+  r.t_end = r.t_steady + s.steady_revolutions * T;
+  // The cut front (shaft + half-chord) must stay a diameter inside the back wall.
   const double front_end = r.start_x + s.speed * r.t_end + chord;
   if (front_end > b.length - 2 * rmin) {
     throw InputError("rotary test: bin length " + mm(b.length) + " too short for entry + 1 skipped + " +
@@ -120,16 +143,23 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   const double sign = r.omega > 0 ? 1.0 : -1.0;
 
   auto sim = bed_simulation(bed, r.dt, s.threads);
-  // Blade mesh in m, tip turned forward (+x) so the phase is 0 at t = 0:
-  // rotate -90 deg about y (right-handed, +x towards -z for positive angles).
+  // Blade mesh in m, turned about the shaft so that its tip (the vertex of
+  // largest radius) points forward (+x) at shaft height at t = 0: phase 0 of
+  // the kinematics. Tip polar angle psi from -z towards +x (blade frame);
+  // rotating by a about +y (x' = x cos a + z sin a, z' = -x sin a + z cos a)
+  // adds a to the phase, and the tip's phase is pi/2 - psi.
+  double best = -1, psi = 0;
+  for (const auto& p : s.blade_mm.vertices) {
+    const double rho = p[0] * p[0] + p[2] * p[2];
+    if (rho > best) best = rho, psi = std::atan2(p[0], -p[2]);
+  }
+  const double a = psi - 0.5 * kPi, ca = std::cos(a), sa = std::sin(a);
   std::vector<dem::Vec3> v;
   v.reserve(s.blade_mm.vertices.size());
   const double yc = 0.5 * (box.min[1] + box.max[1]) * 1e-3;
   for (const auto& p : s.blade_mm.vertices) {
     const double x = p[0] * 1e-3, y = p[1] * 1e-3, z = p[2] * 1e-3;
-    // rotation by a about y: x' = x cos a + z sin a, z' = -x sin a + z cos a, a = -pi/2
-    const double xr = -z, zr = x;
-    v.push_back({r.start_x + xr, 0.5 * b.width + (y - yc), r.shaft_height + zr});
+    v.push_back({r.start_x + x * ca + z * sa, 0.5 * b.width + (y - yc), r.shaft_height - x * sa + z * ca});
   }
   dem::MeshWall mesh(std::move(v), s.blade_mm.triangles, bed.preset.tool_material, s.mesh_curvature_cos);
   const double omega = r.omega, vel = s.speed;

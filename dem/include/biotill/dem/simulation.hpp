@@ -45,7 +45,7 @@ struct WallSlot {
 
 class Simulation {
  public:
-  static constexpr int kWallSlots = 12; ///< max simultaneous wall contacts per particle
+  static constexpr int kWallSlots = 16; ///< max simultaneous wall contacts per particle
 
   Simulation(ContactTable table, SimulationConfig cfg);
 

@@ -27,7 +27,7 @@ struct RotarySpec {
   double depth = 0.1;             ///< tillage depth h below the surface, m
   Rotation rotation = Rotation::forward;
   int steady_revolutions = 1;     ///< revolutions averaged after the skipped first one
-  double entry_margin = 0.01;     ///< m between the blade circle and the bin's front wall at t = 0
+  double entry_margin = 0.01;     ///< m between the blade circle at the surface and the front wall at t = 0
   long sample_every = 10;         ///< steps between samples
   double dt = 0;                  ///< s; 0 = bed dt, capped so the tip moves <= 0.1 r_min per step
   int threads = 1;
@@ -38,9 +38,15 @@ struct RotarySpec {
   double mesh_curvature_cos = 0.9659258262890683;
 };
 
-/// Mesh of a blade type of blades/ ("it245", ...) with default parameters, or
-/// of a mesh file (STL, OBJ, ...), in mm. InputError names the value.
-geometry::TriMesh blade_mesh(const std::string& type_or_path);
+/// Blade parameters for DEM runs: no bevel (a 1 mm land and 30 deg bevel
+/// strips are far below a soil particle and their vertex fans give a particle
+/// dozens of wall contacts) and 15 deg facets in the bend.
+std::vector<std::string> dem_blade_settings();
+
+/// Mesh of a blade type of blades/ ("it245", ...) with its default parameters
+/// then `settings` ("key=value", e.g. dem_blade_settings()), or of a mesh file
+/// (STL, OBJ, ...; settings must be empty), in mm. InputError names the value.
+geometry::TriMesh blade_mesh(const std::string& type_or_path, const std::vector<std::string>& settings = {});
 
 struct TorqueSample {
   double t = 0;          ///< s
@@ -59,8 +65,8 @@ struct RotaryResult {
   double start_x = 0;           ///< m, shaft x at t = 0
   double speed_ratio = 0;       ///< lambda = R |w| / v
   double bite_length = 0;       ///< m, advance per revolution of one blade v 2 pi / |w|
-  double t_entry = 0;           ///< s, blade circle reaches the bin's front wall
-  double t_steady = 0;          ///< s, start of the averaging window (one revolution after entry)
+  double t_entry = 0;           ///< s, first soil contact of the tip (kinematics)
+  double t_steady = 0;          ///< s, window start: half a revolution after entry (the first, partial bite is skipped)
   double t_end = 0;             ///< s
   double dt = 0;                ///< s
   long steps = 0;

@@ -1,0 +1,186 @@
+// Rotary tillage test: kinematics and input checks (plan_rotary, no run), and
+// runs of the IT245 blade in a small quick-scale yrd-loam bin: non-zero
+// torque with the documented sign, and the issue's acceptance (more torque at
+// 140 mm than at 60 mm depth; at 320 rpm than at 160 rpm).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "biotill/common/error.hpp"
+#include "biotill/tillage/rotary.hpp"
+
+using namespace biotill;
+using namespace biotill::tillage;
+
+namespace {
+const geometry::TriMesh& it245() {
+  static const geometry::TriMesh m = blade_mesh("it245", dem_blade_settings());
+  return m;
+}
+
+// A bed without particles: plan_rotary needs only size, preset and dt.
+SoilBed empty_bed(double length, double width, double depth) {
+  SoilBed b;
+  b.preset = soil_preset("yrd-loam", Scale::quick);
+  b.size = BinSize{length, width, depth};
+  b.dt = 1e-4;
+  return b;
+}
+
+RotarySpec spec(double depth, double rpm) {
+  RotarySpec s;
+  s.blade_mm = it245();
+  s.blade_name = "it245";
+  s.depth = depth;
+  s.rpm = rpm;
+  s.speed = 0.5;
+  return s;
+}
+
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The run bed: 0.4 x 0.15 m, 160 mm deep, 16 mm particles (~2900).
+const SoilBed& run_bed() {
+  static const SoilBed bed = [] {
+    BinSpec s;
+    s.preset = "yrd-loam";
+    s.scale = Scale::quick;
+    s.size = BinSize{0.4, 0.15, 0.16};
+    return prepare_bed(s);
+  }();
+  return bed;
+}
+}  // namespace
+
+TEST(TillageRotary, KinematicsOfThePlan) {
+  const SoilBed bed = empty_bed(5.0, 0.3, 0.2);
+  const RotaryResult r = plan_rotary(bed, spec(0.1, 240));
+  const double w = 240 * 2 * M_PI / 60;
+  EXPECT_NEAR(r.omega, w, 1e-12);
+  EXPECT_NEAR(r.radius, 0.245, 1e-9);                 // IT245 rotation radius
+  EXPECT_NEAR(r.shaft_height, 0.2 + 0.245 - 0.1, 1e-9);
+  EXPECT_NEAR(r.speed_ratio, 0.245 * w / 0.5, 1e-9);  // lambda = R w / v = 12.3
+  EXPECT_NEAR(r.bite_length, 0.5 * 60 / 240, 1e-12);  // v per revolution = 0.125 m
+  const double chord = std::sqrt(0.245 * 0.245 - 0.145 * 0.145);
+  EXPECT_NEAR(r.start_x, -chord - 0.01, 1e-9);
+  // The tip is at the entry point at t_entry: x >= 0 and z <= surface.
+  const double xt = r.start_x + 0.5 * r.t_entry + 0.245 * std::cos(w * r.t_entry);
+  const double zt = r.shaft_height - 0.245 * std::sin(w * r.t_entry);
+  EXPECT_GE(xt, 0);
+  EXPECT_LE(zt, 0.2);
+  EXPECT_LT(xt, 0.01);
+  EXPECT_NEAR(r.t_steady, r.t_entry + 0.5 * 0.25, 1e-12);
+  EXPECT_NEAR(r.t_end, r.t_steady + 0.25, 1e-12);
+  EXPECT_TRUE(r.warnings.empty());
+  // dt capped so the tip moves <= 0.1 r_min per step
+  EXPECT_NEAR(r.dt, std::min(1e-4, 0.1 * 0.0076 / (0.245 * w + 0.5)), 1e-15);
+  const RotaryResult rev = [&] {
+    RotarySpec s = spec(0.1, 240);
+    s.rotation = Rotation::reverse;
+    return plan_rotary(bed, s);
+  }();
+  EXPECT_NEAR(rev.omega, -w, 1e-12);
+}
+
+TEST(TillageRotary, SpeedRatioAtMostOneIsAWarning) {
+  const SoilBed bed = empty_bed(60.0, 0.3, 0.2);
+  RotarySpec s = spec(0.1, 10);  // lambda = 0.245 * 1.047 / 0.5 = 0.51
+  const RotaryResult r = plan_rotary(bed, s);
+  EXPECT_NEAR(r.speed_ratio, 0.5131, 1e-3);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("lambda"), std::string::npos);
+}
+
+TEST(TillageRotary, BadInputsSayWhatIsWrong) {
+  const SoilBed bed = empty_bed(0.6, 0.15, 0.16);
+  EXPECT_NE(error_of([&] { plan_rotary(bed, spec(0.2, 240)); }).find("beyond the bin"), std::string::npos);
+  EXPECT_NE(error_of([&] { plan_rotary(bed, spec(0.0, 240)); }).find("depth"), std::string::npos);
+  EXPECT_NE(error_of([&] { plan_rotary(bed, spec(0.1, -5)); }).find("rpm"), std::string::npos);
+  // 160 rpm: bite 0.1875 m, the window needs ~0.9 m of bin
+  const SoilBed short_bed = empty_bed(0.3, 0.15, 0.16);
+  EXPECT_NE(error_of([&] { plan_rotary(short_bed, spec(0.1, 160)); }).find("too short"), std::string::npos);
+  const SoilBed narrow = empty_bed(0.6, 0.08, 0.16);
+  EXPECT_NE(error_of([&] { plan_rotary(narrow, spec(0.1, 240)); }).find("wide"), std::string::npos);
+  // A blade of 50 mm radius cannot reach 100 mm with its shaft above the soil.
+  RotarySpec s = spec(0.1, 240);
+  s.blade_mm.vertices = {{0, 0, -50}, {10, 0, -40}, {0, 10, -40}, {0, 0, -40}};
+  s.blade_mm.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  EXPECT_NE(error_of([&] { plan_rotary(bed, s); }).find("does not reach the soil"), std::string::npos);
+  EXPECT_NE(error_of([] { blade_mesh("no-such-blade"); }).find("it245"), std::string::npos);
+  EXPECT_THROW(rotation_from_name("sideways"), InputError);
+}
+
+// Acceptance of the issue: IT245, yrd-loam quick, 0.5 m/s, one steady
+// revolution each. Three runs shared by the tests below.
+namespace {
+struct Runs {
+  RotaryResult shallow = run_rotary(run_bed(), spec(0.06, 160));
+  RotaryResult deep = run_rotary(run_bed(), spec(0.14, 160));
+  RotaryResult deep_fast = run_rotary(run_bed(), spec(0.14, 320));
+};
+const Runs& runs() {
+  static const Runs r;
+  return r;
+}
+
+double mean_torque_y(const RotaryResult& r) {
+  double ty = 0;
+  int n = 0;
+  for (const auto& q : r.series)
+    if (q.t >= r.t_steady) ty += q.torque_y, ++n;
+  return ty / n;
+}
+}  // namespace
+
+TEST(TillageRotary, TorqueIsNonZeroWithTheDocumentedSign) {
+  const RotaryResult& r = runs().shallow;
+  // The soil resists forward rotation (w > 0 about +y): its torque on the
+  // blade about +y is negative, the drive torque positive, and equal.
+  EXPECT_GT(r.mean_drive_torque, 0.1);
+  EXPECT_LT(mean_torque_y(r), -0.1);
+  EXPECT_NEAR(r.mean_drive_torque, -mean_torque_y(r), 1e-9 * std::abs(r.mean_drive_torque));
+  EXPECT_NEAR(r.mean_power, r.mean_drive_torque * r.omega, 1e-9 * r.mean_power);
+  // No contact before the tip enters the soil.
+  for (const auto& q : r.series)
+    if (q.t < r.t_entry) EXPECT_EQ(q.drive_torque, 0.0) << q.t;
+  // Forward (down-cut) rotation: the soil pushes the blade forward and up.
+  EXPECT_GT(runs().deep.mean_fx, 0);
+  EXPECT_GT(runs().deep.mean_fz, 0);
+  EXPECT_GT(r.series.size(), 100u);
+}
+
+TEST(TillageRotary, TorqueRisesWithDepth) {
+  EXPECT_GT(runs().deep.mean_drive_torque, runs().shallow.mean_drive_torque)
+      << "140 mm " << runs().deep.mean_drive_torque << " N m, 60 mm " << runs().shallow.mean_drive_torque << " N m";
+}
+
+TEST(TillageRotary, TorqueRisesWithShaftSpeed) {
+  EXPECT_GT(runs().deep_fast.mean_drive_torque, runs().deep.mean_drive_torque)
+      << "320 rpm " << runs().deep_fast.mean_drive_torque << " N m, 160 rpm " << runs().deep.mean_drive_torque
+      << " N m";
+}
+
+TEST(TillageRotary, WritesTimeSeriesAndSummary) {
+  const auto dir = std::filesystem::temp_directory_path() / ("biotill_test_rotary_" + std::to_string(::getpid()));
+  write_rotary(dir, runs().shallow, spec(0.06, 160), run_bed());
+  std::ifstream csv(dir / "timeseries.csv");
+  std::string line, header;
+  while (std::getline(csv, line))
+    if (!line.empty() && line[0] != '#') {
+      header = line;
+      break;
+    }
+  EXPECT_EQ(header, "t_s,angle_rad,shaft_x_m,Fx_N,Fy_N,Fz_N,Ty_Nm,drive_torque_Nm");
+  EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
+  std::filesystem::remove_all(dir);
+}

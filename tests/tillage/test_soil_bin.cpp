@@ -1,0 +1,183 @@
+// Soil-bin preparation on tiny bins (a few hundred 16 mm particles): settling,
+// trimming, the cache (miss, hit with identical particles, corrupt file),
+// cache keys, bonds of a bonded layer, input errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "biotill/common/error.hpp"
+#include "biotill/tillage/soil_bin.hpp"
+
+using namespace biotill;
+using namespace biotill::tillage;
+namespace fs = std::filesystem;
+
+namespace {
+BinSpec tiny() {
+  BinSpec s;
+  s.preset = "yrd-loam";
+  s.scale = Scale::quick;
+  s.size = BinSize{0.15, 0.12, 0.08};
+  s.seed = 7;
+  return s;
+}
+
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("biotill_test_tillage_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+void expect_same(const SoilBed& a, const SoilBed& b) {
+  ASSERT_EQ(a.particles.size(), b.particles.size());
+  for (std::size_t i = 0; i < a.particles.size(); ++i) {
+    EXPECT_EQ(std::memcmp(&a.particles[i].x, &b.particles[i].x, sizeof(dem::Vec3)), 0) << i;
+    EXPECT_EQ(a.particles[i].radius, b.particles[i].radius) << i;
+    EXPECT_EQ(a.particles[i].material, b.particles[i].material) << i;
+  }
+  EXPECT_EQ(a.bulk_density, b.bulk_density);
+  EXPECT_EQ(a.contacts, b.contacts);
+  EXPECT_EQ(a.dt, b.dt);
+}
+
+const SoilBed& tiny_bed() {
+  static const SoilBed bed = prepare_bed(tiny());
+  return bed;
+}
+}  // namespace
+
+TEST(TillageBin, SettlesAndIsTrimmedToTheSurface) {
+  const SoilBed& bed = tiny_bed();
+  ASSERT_GT(bed.particles.size(), 200u);
+  double top = 0, bottom = 1;
+  for (const auto& q : bed.particles) {
+    top = std::max(top, q.x.z + q.radius);
+    bottom = std::min(bottom, q.x.z - q.radius);
+    EXPECT_GE(q.x.x, 0.0);
+    EXPECT_LE(q.x.x, 0.15);
+    EXPECT_GE(q.x.y, 0.0);
+    EXPECT_LE(q.x.y, 0.12);
+  }
+  EXPECT_LE(top, 0.08);          // trimmed: no particle top above the surface
+  EXPECT_GT(top, 0.08 - 0.016);  // and the surface is reached within one diameter
+  EXPECT_LT(bottom, 0.001);      // resting on the floor (soft contacts overlap it)
+  // seed 003 criterion met at the end: KE < 0.01 J; resting bed: more contacts than particles
+  EXPECT_LT(bed.kinetic_energy, 0.01);
+  EXPECT_GE(bed.contacts, bed.particles.size());
+  EXPECT_GE(bed.settle_time, tiny().settle.min_time);
+  // Table 1 target 1563 kg/m^3: within 25 % in a bin only 7 diameters wide
+  // (walls loosen the packing, soft hysteretic contacts compact it).
+  EXPECT_NEAR(bed.bulk_density, 1563, 0.25 * 1563);
+  EXPECT_FALSE(bed.from_cache);
+}
+
+TEST(TillageBin, CacheMissThenHitWithIdenticalParticles) {
+  const fs::path dir = temp_dir("cache");
+  const SoilBed a = prepare_bed(tiny(), dir);
+  EXPECT_FALSE(a.from_cache);
+  EXPECT_TRUE(fs::exists(dir / ("bed-" + a.key + ".bin")));
+  expect_same(a, tiny_bed());  // the cache does not change the preparation
+  const SoilBed b = prepare_bed(tiny(), dir);
+  EXPECT_TRUE(b.from_cache);
+  EXPECT_EQ(a.key, b.key);
+  expect_same(a, b);
+  // A corrupt file is a miss: prepared again (same particles) and rewritten.
+  const fs::path f = dir / ("bed-" + a.key + ".bin");
+  { std::ofstream(f, std::ios::binary | std::ios::trunc) << "BTBED001 not a bed"; }
+  const SoilBed c = prepare_bed(tiny(), dir);
+  EXPECT_FALSE(c.from_cache);
+  expect_same(a, c);
+  EXPECT_TRUE(prepare_bed(tiny(), dir).from_cache);
+  // No temp files left behind by the atomic writes.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    ++files;
+    EXPECT_EQ(e.path().extension(), ".bin");
+  }
+  EXPECT_EQ(files, 1);
+  fs::remove_all(dir);
+}
+
+TEST(TillageBin, KeyCoversEverythingThatDefinesTheBed) {
+  const std::string k = bed_key(tiny());
+  EXPECT_EQ(k.size(), 16u);
+  auto changed = [&](auto edit) {
+    BinSpec s = tiny();
+    edit(s);
+    return bed_key(s) != k;
+  };
+  EXPECT_TRUE(changed([](BinSpec& s) { s.seed = 8; }));
+  EXPECT_TRUE(changed([](BinSpec& s) { s.size->width = 0.13; }));
+  EXPECT_TRUE(changed([](BinSpec& s) { s.scale = Scale::paper; }));
+  EXPECT_TRUE(changed([](BinSpec& s) { s.preset = "xinjiang-sand"; }));
+  EXPECT_TRUE(changed([](BinSpec& s) { s.radius_scale = 1.1; }));
+  EXPECT_TRUE(changed([](BinSpec& s) { s.settle.mode = SettleCriteria::Mode::contacts; }));
+  EXPECT_TRUE(changed([](BinSpec& s) { s.settle.max_speed = 0.04; }));
+  EXPECT_TRUE(changed([](BinSpec& s) { s.overfill = 0.2; }));
+  EXPECT_TRUE(changed([](BinSpec& s) { s.dt_fraction = 0.1; }));
+  EXPECT_FALSE(changed([](BinSpec& s) { s.threads = 2; }));  // results do not depend on threads
+  // The preset's values are part of the key text, not only its name.
+  const std::string text = detail::bed_key_text(tiny());
+  EXPECT_NE(text.find("41402"), std::string::npos);
+  EXPECT_NE(text.find("2415"), std::string::npos);
+}
+
+TEST(TillageBin, TwoThreadsGiveTheSameBed) {
+  BinSpec s = tiny();
+  s.threads = 2;
+  expect_same(prepare_bed(s), tiny_bed());
+}
+
+TEST(TillageBin, ContactPlateauCriterion) {
+  BinSpec s = tiny();
+  s.settle.mode = SettleCriteria::Mode::contacts;
+  const SoilBed bed = prepare_bed(s);
+  EXPECT_GE(bed.contacts, bed.particles.size());
+  double top = 0;
+  for (const auto& q : bed.particles) top = std::max(top, q.x.z + q.radius);
+  EXPECT_LE(top, 0.08);
+}
+
+TEST(TillageBin, BondedLayerGetsBondsOnlyInsideIt) {
+  BinSpec s;
+  s.preset = "tobacco-clay";
+  s.size = BinSize{0.1, 0.1, 0.3};
+  const SoilBed bed = prepare_bed(s);
+  std::size_t n[3] = {0, 0, 0};
+  for (const auto& q : bed.particles) ++n[q.material];
+  EXPECT_GT(n[0], 0u);
+  EXPECT_GT(n[1], 0u);
+  EXPECT_GT(n[2], 0u);
+  auto sim = bed_simulation(bed);
+  ASSERT_GT(sim->bonds().size(), n[2] / 2);  // a settled layer: more than one bond per two particles
+  const auto& p = sim->particles();
+  for (const auto& b : sim->bonds()) {
+    EXPECT_EQ(p.type[sim->index_of(b.a)], 2);
+    EXPECT_EQ(p.type[sim->index_of(b.b)], 2);
+  }
+}
+
+TEST(TillageBin, BadSpecsAreInputErrors) {
+  BinSpec s = tiny();
+  s.overfill = -1;
+  EXPECT_THROW(prepare_bed(s), InputError);
+  s = tiny();
+  s.size = BinSize{0.03, 0.12, 0.08};  // shorter than 4 diameters
+  EXPECT_THROW(prepare_bed(s), InputError);
+  s = tiny();
+  s.preset = "peat";
+  EXPECT_THROW(prepare_bed(s), InputError);
+  s = tiny();
+  s.settle.max_time = 0.05;  // below min_time
+  EXPECT_THROW(prepare_bed(s), InputError);
+}
+
+TEST(TillageBin, NotSettlingInTimeIsANumericalError) {
+  BinSpec s = tiny();
+  s.settle.min_time = 0.0;
+  s.settle.max_time = 0.04;  // still falling
+  EXPECT_THROW(prepare_bed(s), NumericalError);
+}
