@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -142,37 +143,33 @@ double mean_torque_y(const RotaryResult& r) {
 }
 }  // namespace
 
-TEST(TillageRotary, TorqueIsNonZeroWithTheDocumentedSign) {
-  const RotaryResult& r = runs().shallow;
-  // The soil resists forward rotation (w > 0 about +y): its torque on the
-  // blade about +y is negative, the drive torque positive, and equal.
+// One TEST: ctest runs every TEST in its own process, and the three runs
+// (about 40 s on one core) must not be repeated per assertion group.
+TEST(TillageRotary, It245InQuickYrdLoam) {
+  const Runs& R = runs();
+  const RotaryResult& r = R.shallow;
+  std::printf("IT245 yrd-loam quick, %zu particles, 0.5 m/s: 60 mm 160 rpm %.3f N m, 140 mm 160 rpm %.3f N m, "
+              "140 mm 320 rpm %.3f N m\n",
+              r.particles, r.mean_drive_torque, R.deep.mean_drive_torque, R.deep_fast.mean_drive_torque);
+  // Sign convention: the soil resists forward rotation (w > 0 about +y): its
+  // torque on the blade about +y is negative, the drive torque positive, equal.
   EXPECT_GT(r.mean_drive_torque, 0.1);
   EXPECT_LT(mean_torque_y(r), -0.1);
   EXPECT_NEAR(r.mean_drive_torque, -mean_torque_y(r), 1e-9 * std::abs(r.mean_drive_torque));
   EXPECT_NEAR(r.mean_power, r.mean_drive_torque * r.omega, 1e-9 * r.mean_power);
+  EXPECT_GT(r.series.size(), 100u);
   // No contact before the tip enters the soil.
   for (const auto& q : r.series)
     if (q.t < r.t_entry) EXPECT_EQ(q.drive_torque, 0.0) << q.t;
   // Forward (down-cut) rotation: the soil pushes the blade forward and up.
-  EXPECT_GT(runs().deep.mean_fx, 0);
-  EXPECT_GT(runs().deep.mean_fz, 0);
-  EXPECT_GT(r.series.size(), 100u);
-}
-
-TEST(TillageRotary, TorqueRisesWithDepth) {
-  EXPECT_GT(runs().deep.mean_drive_torque, runs().shallow.mean_drive_torque)
-      << "140 mm " << runs().deep.mean_drive_torque << " N m, 60 mm " << runs().shallow.mean_drive_torque << " N m";
-}
-
-TEST(TillageRotary, TorqueRisesWithShaftSpeed) {
-  EXPECT_GT(runs().deep_fast.mean_drive_torque, runs().deep.mean_drive_torque)
-      << "320 rpm " << runs().deep_fast.mean_drive_torque << " N m, 160 rpm " << runs().deep.mean_drive_torque
-      << " N m";
-}
-
-TEST(TillageRotary, WritesTimeSeriesAndSummary) {
+  EXPECT_GT(R.deep.mean_fx, 0);
+  EXPECT_GT(R.deep.mean_fz, 0);
+  // The acceptance (seed 000 Table 9 trends).
+  EXPECT_GT(R.deep.mean_drive_torque, r.mean_drive_torque) << "140 mm vs 60 mm at 160 rpm";
+  EXPECT_GT(R.deep_fast.mean_drive_torque, R.deep.mean_drive_torque) << "320 rpm vs 160 rpm at 140 mm";
+  // Output files
   const auto dir = std::filesystem::temp_directory_path() / ("biotill_test_rotary_" + std::to_string(::getpid()));
-  write_rotary(dir, runs().shallow, spec(0.06, 160), run_bed());
+  write_rotary(dir, r, spec(0.06, 160), run_bed());
   std::ifstream csv(dir / "timeseries.csv");
   std::string line, header;
   while (std::getline(csv, line))
