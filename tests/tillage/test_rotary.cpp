@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "biotill/common/error.hpp"
+#include "biotill/geometry/mesh_io.hpp"
 #include "biotill/tillage/rotary.hpp"
 
 using namespace biotill;
@@ -179,5 +180,17 @@ TEST(TillageRotary, It245InQuickYrdLoam) {
     }
   EXPECT_EQ(header, "t_s,angle_rad,shaft_x_m,Fx_N,Fy_N,Fz_N,Ty_Nm,drive_torque_Nm");
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TillageRotary, BladeFromAMeshFile) {
+  const auto dir = std::filesystem::temp_directory_path() / ("biotill_test_blade_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  geometry::write_mesh(dir / "it245.obj", it245());  // OBJ: exact round trip
+  const geometry::TriMesh m = blade_mesh((dir / "it245.obj").string());
+  EXPECT_EQ(m.triangles.size(), it245().triangles.size());
+  EXPECT_NEAR(geometry::max_radius_about_y(m), 245.0, 1e-9);
+  EXPECT_THROW(blade_mesh((dir / "it245.obj").string(), {"bevel=off"}), InputError);
+  EXPECT_THROW(blade_mesh("it245", {"no_such_key=1"}), InputError);
   std::filesystem::remove_all(dir);
 }

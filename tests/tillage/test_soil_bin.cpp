@@ -181,3 +181,20 @@ TEST(TillageBin, NotSettlingInTimeIsANumericalError) {
   s.settle.max_time = 0.04;  // still falling
   EXPECT_THROW(prepare_bed(s), NumericalError);
 }
+
+TEST(TillageBin, StonesAreMixedIntoTheirLayer) {
+  BinSpec s;
+  s.preset = "sandy-loam-stones";
+  s.size = BinSize{0.12, 0.12, 0.08};
+  const SoilBed bed = prepare_bed(s);
+  std::size_t soil = 0, stones = 0;
+  for (const auto& q : bed.particles) {
+    (q.material == 1 ? stones : soil) += 1;
+    if (q.material == 1) {
+      EXPECT_GE(q.radius, 0.3 * 0.016 - 1e-12);  // quick: 16 mm nominal x [0.3, 0.9]
+      EXPECT_LE(q.radius, 0.9 * 0.016 + 1e-12);
+    }
+  }
+  EXPECT_GT(stones, 0u);
+  EXPECT_GT(soil, 10 * stones);  // 5 % of the particles (some are trimmed)
+}
