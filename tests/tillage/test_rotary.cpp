@@ -92,6 +92,10 @@ TEST(TillageRotary, KinematicsOfThePlan) {
     return plan_rotary(bed, s);
   }();
   EXPECT_NEAR(rev.omega, -w, 1e-12);
+  // Reverse (up-cut): the tip comes round the bottom and enters at the front wall.
+  EXPECT_GE(rev.start_x + 0.5 * rev.t_entry + 0.245 * std::cos(rev.omega * rev.t_entry), 0);
+  EXPECT_LE(rev.shaft_height - 0.245 * std::sin(rev.omega * rev.t_entry), 0.2);
+  EXPECT_GT(rev.t_entry, r.t_entry);
 }
 
 TEST(TillageRotary, SpeedRatioAtMostOneIsAWarning) {
