@@ -198,3 +198,14 @@ TEST(TillageBin, StonesAreMixedIntoTheirLayer) {
   EXPECT_GT(stones, 0u);
   EXPECT_GT(soil, 10 * stones);  // 5 % of the particles (some are trimmed)
 }
+
+TEST(TillageBin, FillByCount) {
+  BinSpec s = tiny();
+  s.count = 300;
+  const SoilBed bed = prepare_bed(s);
+  // 300 particles of 16 mm settle to ~60 mm in the 80 mm bin: none trimmed.
+  EXPECT_EQ(bed.particles.size(), 300u);
+  EXPECT_NE(bed_key(s), bed_key(tiny()));
+  s.count = -1;
+  EXPECT_THROW(prepare_bed(s), InputError);
+}

@@ -70,7 +70,7 @@ std::string bed_key_text(const BinSpec& spec) {
   o << p.bulk_density << '\n';
   const BinSize b = spec.size ? *spec.size : p.bin;
   o << "bin " << b.length << ' ' << b.width << ' ' << b.depth << '\n';
-  o << spec.radius_scale << ' ' << spec.seed << ' ' << spec.overfill << ' ' << spec.insert_solid_fraction << ' '
+  o << spec.radius_scale << ' ' << spec.seed << ' ' << spec.overfill << ' ' << spec.count << ' ' << spec.insert_solid_fraction << ' '
     << spec.default_solid_fraction << ' ' << spec.dt_fraction << '\n';
   const auto& c = spec.settle;
   o << int(c.mode) << ' ' << c.check_interval << ' ' << c.min_time << ' ' << c.max_time << ' ' << c.max_speed << ' '

@@ -42,6 +42,7 @@ BinSize bin_size(const BinSpec& s, const SoilPreset& p) {
 
 void validate_spec(const BinSpec& s) {
   check(s.overfill >= 0 && s.overfill <= 2, "overfill", s.overfill, "must be in [0, 2]");
+  check(s.count >= 0, "count", double(s.count), "must be >= 0 (0: fill to the bulk density)");
   check(s.insert_solid_fraction > 0 && s.insert_solid_fraction <= 0.35, "insert_solid_fraction",
         s.insert_solid_fraction, "must be in (0, 0.35] (random insertion jams near 0.38)");
   check(s.default_solid_fraction > 0 && s.default_solid_fraction < 0.74, "default_solid_fraction",
@@ -130,34 +131,58 @@ std::vector<BedParticle> fill(const BinSpec& s, const SoilPreset& p, const BinSi
   std::vector<BedParticle> out;
   double cursor = 0;
   const int nl = int(p.layers.size());
-  for (int k = nl - 1; k >= 0; --k) {
+  const double vmean = 4.0 / 3.0 * kPi * std::pow(p.nominal_radius, 3) * dem::mean_cube_factor(p.size);
+  // Target mass per layer; with s.count the masses are rescaled to that many
+  // mean-size particles.
+  std::vector<double> mass(nl, 0.0);
+  double total_n = 0;
+  for (int k = 0; k < nl; ++k) {
     const SoilLayer& L = p.layers[k];
-    const dem::Material& m = p.materials.at(L.material);
+    const double rho = p.materials.at(L.material).density;
     const double z_hi = b.depth - L.top;
     const double z_lo = k == nl - 1 ? 0.0 : std::max(0.0, b.depth - L.bottom);
     if (z_hi <= z_lo) continue;
-    const double bulk = p.bulk_density > 0 ? p.bulk_density : s.default_solid_fraction * m.density;
-    double mass = bulk * b.length * b.width * ((z_hi - z_lo) + (k == 0 ? s.overfill * b.depth : 0.0));
-    const double h = mass / (m.density * s.insert_solid_fraction * b.length * b.width);
+    const double bulk = p.bulk_density > 0 ? p.bulk_density : s.default_solid_fraction * rho;
+    mass[k] = bulk * b.length * b.width * ((z_hi - z_lo) + (k == 0 ? s.overfill * b.depth : 0.0));
+    total_n += mass[k] / (rho * vmean);
+  }
+  // With s.count: whole particles per layer (rounded; the top layer takes the
+  // remainder), masses rescaled to match for the slab heights.
+  std::vector<long> count(nl, 0);
+  if (s.count > 0) {
+    long rest = s.count;
+    for (int k = nl - 1; k >= 1; --k) {
+      count[k] = std::lround(double(s.count) * mass[k] / (p.materials.at(p.layers[k].material).density * vmean) / total_n);
+      rest -= count[k];
+    }
+    count[0] = std::max(0L, rest);
+    for (int k = 0; k < nl; ++k) mass[k] = count[k] * p.materials.at(p.layers[k].material).density * vmean;
+  }
+  for (int k = nl - 1; k >= 0; --k) {
+    if (mass[k] <= 0) continue;
+    const SoilLayer& L = p.layers[k];
+    const dem::Material& m = p.materials.at(L.material);
+    double layer_mass = mass[k];
+    const double h = layer_mass / (m.density * s.insert_solid_fraction * b.length * b.width);
     const dem::Region region = dem::Region::box({0, 0, cursor}, {b.length, b.width, cursor + h});
     cursor += h;
     std::vector<dem::InsertedSphere> layer;
     for (std::size_t j = 0; j < p.inclusions.size(); ++j) {
       const Inclusion& inc = p.inclusions[j];
       if (inc.layer != L.name) continue;
-      const double vmean = 4.0 / 3.0 * kPi * std::pow(p.nominal_radius, 3) * dem::mean_cube_factor(p.size);
       dem::InsertionSpec is;
       is.region = region;
       is.size = inc.size;
       is.nominal_radius = inc.nominal_radius;
-      is.count = std::max(1L, long(std::lround(inc.count_fraction * mass / (m.density * vmean))));
+      is.count = std::max(1L, long(std::lround(inc.count_fraction * layer_mass / (m.density * vmean))));
       is.seed = dem::mix_seed(s.seed, 1000 + 10 * k + j);
       is.what = "soil bin " + inc.name + " in layer " + L.name;
       const auto stones = dem::insert_spheres(is, layer);
       const double rho_i = p.materials.at(inc.material).density;
+      if (s.count > 0) count[k] = std::max(0L, count[k] - long(stones.size()));
       for (const auto& q : stones) {
         out.push_back({q.x, q.radius, inc.material});
-        mass -= rho_i * 4.0 / 3.0 * kPi * q.radius * q.radius * q.radius;
+        layer_mass -= rho_i * 4.0 / 3.0 * kPi * q.radius * q.radius * q.radius;
       }
       layer.insert(layer.end(), stones.begin(), stones.end());
     }
@@ -165,8 +190,13 @@ std::vector<BedParticle> fill(const BinSpec& s, const SoilPreset& p, const BinSi
     is.region = region;
     is.size = p.size;
     is.nominal_radius = p.nominal_radius;
-    is.target_mass = std::max(mass, 1e-12);
-    is.density = m.density;
+    if (s.count > 0) {
+      if (count[k] == 0) continue;
+      is.count = count[k];
+    } else {
+      is.target_mass = std::max(layer_mass, 1e-12);
+      is.density = m.density;
+    }
     is.seed = dem::mix_seed(s.seed, k);
     is.what = "soil bin layer " + L.name;
     const auto soil = dem::insert_spheres(is, layer);

@@ -37,6 +37,9 @@ struct BinSpec {
   double radius_scale = 1.0;        ///< extra factor on the preset's nominal radius (tiny test beds)
   std::uint64_t seed = 1;
   double overfill = 0.15;           ///< fill mass = target * (1 + overfill), trimmed afterwards
+  /// > 0: fill this many particles (before trimming; shared among the layers
+  /// in proportion to their target mass) instead of the bulk-density mass.
+  long count = 0;
   double insert_solid_fraction = 0.22; ///< loose random insertion (jams near 0.38), then settle
   double default_solid_fraction = 0.55;  ///< bulk target where the paper gives no bulk density
   double dt_fraction = 0.2;         ///< of the Rayleigh time (EDEM default), capped by the hysteretic period
