@@ -107,6 +107,10 @@ std::unique_ptr<dem::Simulation> make_sim(const SoilPreset& preset, const BinSiz
   dem::SimulationConfig cfg;
   cfg.dt = dt;
   cfg.threads = threads;
+  // A particle on a blade's finely sampled cutting edge touches up to ~12 edge
+  // vertices (docs/tillage.md "DEM blade settings"). This branch raised the
+  // engine's fixed dem::Simulation::kWallSlots to 16; on main, where the slots
+  // are SimulationConfig::wall_slots (default 6), set: cfg.wall_slots = 16;
   auto sim = std::make_unique<dem::Simulation>(contact_table(preset), cfg);
   const int wall = preset.tool_material;
   // Floor and four sides; the top stays open (the blade enters from x < 0
