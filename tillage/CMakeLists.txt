@@ -1,5 +1,6 @@
-# Tillage experiments on top of dem/ and blades/. For now: metrics as pure
-# functions over particle snapshots and force/torque time series.
+# Tillage experiments on top of dem/ and blades/: soil presets, soil bins,
+# virtual tillage tests, and their metrics (pure functions over particle
+# snapshots and force/torque time series).
 biotill_add_library(tillage
   SOURCES
     src/checks.cpp
@@ -13,4 +14,8 @@ biotill_add_library(tillage
     src/fragmentation.cpp
     src/wear_regions.cpp
     src/summary.cpp
-  DEPS biotill_dem biotill_common nlohmann_json::nlohmann_json fmt::fmt)
+    src/presets.cpp
+    src/soil_bin.cpp
+    src/bed_cache.cpp
+    src/rotary.cpp
+  DEPS biotill_dem biotill_blades biotill_geometry biotill_common nlohmann_json::nlohmann_json fmt::fmt)
