@@ -1,0 +1,108 @@
+// biotill till: one blade in a prepared soil bin (tillage/soil_bin.hpp,
+// tillage/rotary.hpp): bed from the cache or prepared and cached, rotary run,
+// timeseries.csv and summary.json in --out (SI units; depth option in mm).
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "biotill/common/error.hpp"
+#include "biotill/tillage/rotary.hpp"
+#include "biotill/tillage/soil_bin.hpp"
+#include "commands.hpp"
+
+namespace biotill::cli {
+
+namespace {
+
+struct TillArgs {
+  std::string blade = "it245", soil = "yrd-loam", scale = "quick", rotation = "forward", out, bin, cache;
+  double rpm = 240, speed = 0.5, depth_mm = 100;
+  bool no_cache = false;
+  int threads = 1;
+  std::uint64_t seed = 1;
+};
+
+// "L x W x D" in metres, e.g. 0.8x0.25x0.2.
+tillage::BinSize parse_bin(const std::string& s) {
+  std::istringstream in(s);
+  tillage::BinSize b;
+  char x1 = 0, x2 = 0;
+  if (!(in >> b.length >> x1 >> b.width >> x2 >> b.depth) || x1 != 'x' || x2 != 'x' || !(in >> std::ws).eof() ||
+      !(b.length > 0 && b.width > 0 && b.depth > 0))
+    throw InputError("--bin '" + s + "': expected LENGTHxWIDTHxDEPTH in metres, e.g. 0.8x0.25x0.2");
+  return b;
+}
+
+std::filesystem::path default_cache() {
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  if (xdg && *xdg) return std::filesystem::path(xdg) / "biotill" / "beds";
+  if (home && *home) return std::filesystem::path(home) / ".cache" / "biotill" / "beds";
+  return std::filesystem::temp_directory_path() / "biotill-beds";
+}
+
+Runner setup_till(CLI::App& sub) {
+  auto a = std::make_shared<TillArgs>();
+  sub.add_option("--blade", a->blade, "Blade type of `biotill blade` (it245, it225, ...) or a mesh file in mm")
+      ->capture_default_str();
+  sub.add_option("--rpm", a->rpm, "Shaft speed, rev/min")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--speed", a->speed, "Forward speed, m/s")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--depth", a->depth_mm, "Tillage depth below the surface, mm")->capture_default_str();
+  sub.add_option("--soil", a->soil, "Soil preset (yrd-loam, tobacco-clay, sandy-loam-stones, xinjiang-sand)")
+      ->capture_default_str();
+  sub.add_option("--scale", a->scale, "quick (larger particles, small bin) or paper")->capture_default_str();
+  sub.add_option("--rotation", a->rotation, "forward (down-cut) or reverse")->capture_default_str();
+  sub.add_option("--bin", a->bin, "Bin size LENGTHxWIDTHxDEPTH in m (default: the preset's at this scale)");
+  sub.add_option("--seed", a->seed, "Seed of the bed's particle insertion")->capture_default_str();
+  sub.add_option("--threads", a->threads, "OpenMP threads (results do not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--cache", a->cache, "Folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
+  sub.add_flag("--no-cache", a->no_cache, "Prepare the bed without reading or writing the cache");
+  sub.add_option("--out", a->out, "Output folder: timeseries.csv, summary.json")->required();
+  return [a]() -> int {
+    tillage::BinSpec bs;
+    bs.preset = a->soil;
+    bs.scale = tillage::scale_from_name(a->scale);
+    if (!a->bin.empty()) bs.size = parse_bin(a->bin);
+    bs.seed = a->seed;
+    bs.threads = a->threads;
+    tillage::RotarySpec rs;
+    rs.blade_mm = tillage::blade_mesh(a->blade, tillage::dem_blade_settings());
+    rs.blade_name = std::filesystem::path(a->blade).stem().string();
+    rs.rpm = a->rpm;
+    rs.speed = a->speed;
+    rs.depth = a->depth_mm * 1e-3;
+    rs.rotation = tillage::rotation_from_name(a->rotation);
+    rs.threads = a->threads;
+    std::filesystem::path cache;
+    if (!a->no_cache) cache = a->cache.empty() ? default_cache() : std::filesystem::path(a->cache);
+    info(fmt::format("preparing the {} bed ({} scale){}", a->soil, a->scale,
+                     cache.empty() ? "" : ", cache " + cache.string()));
+    const tillage::SoilBed bed = tillage::prepare_bed(bs, cache);
+    info(fmt::format("bed: {} particles, {:.0f} kg/m^3, {}", bed.particles.size(), bed.bulk_density,
+                     bed.from_cache ? "from the cache" : fmt::format("settled in {:.3g} s", bed.settle_time)));
+    const tillage::RotaryResult plan = tillage::plan_rotary(bed, rs);  // input errors before the run
+    for (const auto& w : plan.warnings) warn(w);
+    info(fmt::format("running {:.3g} s of tillage ({} steps), lambda = {:.2f}, bite {:.0f} mm", plan.t_end,
+                     std::llround(plan.t_end / plan.dt), plan.speed_ratio, 1e3 * plan.bite_length));
+    const tillage::RotaryResult r = tillage::run_rotary(bed, rs);
+    tillage::write_rotary(a->out, r, rs, bed);
+    std::cout << fmt::format(
+        "{} in {} ({}, {} rpm, {} m/s, {} mm): mean torque {:.3f} N m, peak {:.3f} N m, power {:.1f} W; {}\n",
+        rs.blade_name, a->soil, a->scale, a->rpm, a->speed, a->depth_mm, r.mean_drive_torque, r.peak_drive_torque,
+        r.mean_power, a->out);
+    return 0;
+  };
+}
+
+}  // namespace
+
+BIOTILL_REGISTER_COMMAND("till", "Rotary tillage of one blade in a soil bin: torque, forces, power (SI units)", 55,
+                         setup_till);
+
+}  // namespace biotill::cli
