@@ -22,6 +22,9 @@ echo
 echo "== blades from the fitted curves"
 bash scripts/demo_blades.sh "$BUILD" "$OUT"
 echo
+echo "== both blades tilled in one soil bin"
+bash scripts/demo_till.sh "$BUILD" "$OUT"
+echo
 echo "Results in $OUT/:"
 echo "  overlay_fit.png    photo with the extracted edges and the fitted curves (seed 000 models)"
 echo "  montage.png        the stages side by side (photo, gray, binary, morphology, filled, edges)"
@@ -30,3 +33,4 @@ echo "  fit_outer.json fit_inner.json     poly:6 / poly:4 fits (coefficients, R^
 echo "  fit_*_auto.json/.png              best model by AICc for each edge"
 echo "  extract.json       scale, tip, base, areas, thresholds, warnings"
 echo "  blades/            bionic blade and the IT245 reference (STL + JSON sidecars), blades.png (three views)"
+echo "  till/              both blades tilled in the same bed: timeseries.csv, summary.json (torque, forces, power)"

@@ -72,7 +72,10 @@ Runner setup_till(CLI::App& sub) {
     bs.seed = a->seed;
     bs.threads = a->threads;
     tillage::RotarySpec rs;
-    rs.blade_mm = tillage::blade_mesh(a->blade, tillage::dem_blade_settings());
+    // Blade types get the DEM mesh settings (no bevel, coarser bend facets,
+    // docs/tillage.md); a mesh file is used as it is.
+    const bool file = std::filesystem::exists(a->blade);
+    rs.blade_mm = tillage::blade_mesh(a->blade, file ? std::vector<std::string>{} : tillage::dem_blade_settings());
     rs.blade_name = std::filesystem::path(a->blade).stem().string();
     rs.rpm = a->rpm;
     rs.speed = a->speed;

@@ -49,3 +49,17 @@ TEST(TillCli, BadInputNamesTheProblem) {
   EXPECT_NE(bin.err.find("--bin '0.4x0.15'"), std::string::npos) << bin.err;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
 }
+
+TEST(TillCli, BladeMeshFileIsTilledAsItIs) {
+  const fs::path dir = fresh("file");
+  fs::create_directories(dir);
+  const fs::path stl = dir / "it245.stl";
+  ASSERT_EQ(run_cli("blade it245 --out " + stl.string()).code, 0);
+  auto r = run_cli("till --blade " + stl.string() + " --depth 60 --bin 0.4x0.15x0.16 --no-cache --out " +
+                   (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+  EXPECT_EQ(j["blade"], "it245");
+  EXPECT_GT(j["mean_drive_torque_Nm"].get<double>(), 0.0);
+  fs::remove_all(dir);
+}
