@@ -9,22 +9,16 @@
 
 #include "biotill/dem/simulation.hpp"
 #include "biotill/dem/timestep.hpp"
+#include "seed000_soil.hpp"
 
 using namespace biotill::dem;
 
 namespace {
 std::unique_ptr<Simulation> make_bed(int n, int threads) {
-  const double r = 4e-3, nu = 0.37, G = 1.82e6;  // seed 000 Table 2
-  Material soil{"soil", 2600, 2 * G * (1 + nu), nu};
-  ContactModelSpec s;
-  s.normal = NormalModel::hertz;
-  s.tangential = TangentialModel::history;
-  s.cohesion = CohesionModel::sjkr;
-  s.rolling = RollingModel::epsd2;
-  s.restitution = 0.22;
-  s.friction = 0.5;
-  s.rolling_friction = 0.28;
-  s.cohesion_energy_density = 10540;
+  const double r = 4e-3;
+  const Material soil = bench_dem::seed000_soil();
+  const double nu = soil.poisson_ratio;
+  const ContactModelSpec s = bench_dem::seed000_soil_law();
   SimulationConfig c;
   c.dt = rayleigh_time_step(r, soil.density, soil.youngs_modulus, nu, 0.2);
   c.threads = threads;

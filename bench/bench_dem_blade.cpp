@@ -20,6 +20,7 @@
 
 #include "biotill/dem/simulation.hpp"
 #include "biotill/dem/timestep.hpp"
+#include "seed000_soil.hpp"
 
 using namespace biotill::dem;
 
@@ -35,18 +36,9 @@ long env_long(const char* name, long dflt) {
 }
 
 ContactTable soil_table() {
-  const double nu = 0.37, G = 1.82e6;  // seed 000 Table 2
-  Material soil{"soil", 2600, 2 * G * (1 + nu), nu};
+  const Material soil = bench_dem::seed000_soil();
   Material steel{"steel", 7865, 2 * 7.9e10 * (1 + 0.3), 0.3};
-  ContactModelSpec s;
-  s.normal = NormalModel::hertz;
-  s.tangential = TangentialModel::history;
-  s.cohesion = CohesionModel::sjkr;
-  s.rolling = RollingModel::epsd2;
-  s.restitution = 0.22;
-  s.friction = 0.5;
-  s.rolling_friction = 0.28;
-  s.cohesion_energy_density = 10540;
+  const ContactModelSpec s = bench_dem::seed000_soil_law();
   ContactTable t({soil, steel}, s);
   ContactModelSpec sw = s;  // soil-steel, seed 000 Table 2 (initial values, like bench_dem)
   sw.restitution = 0.36;
