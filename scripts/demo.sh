@@ -33,4 +33,4 @@ echo "  fit_outer.json fit_inner.json     poly:6 / poly:4 fits (coefficients, R^
 echo "  fit_*_auto.json/.png              best model by AICc for each edge"
 echo "  extract.json       scale, tip, base, areas, thresholds, warnings"
 echo "  blades/            bionic blade and the IT245 reference (STL + JSON sidecars), blades.png (three views)"
-echo "  till/              both blades tilled in the same bed: timeseries.csv, summary.json (torque, forces, power)"
+echo "  till/              both blades tilled in the same bed: summary.json (torque, forces, power, disturbance, mixing, wear), timeseries.csv, PNG plots, vtk/"

@@ -19,9 +19,11 @@ done
 python3 - "$OUT" <<'PY'
 import json, sys
 out = sys.argv[1]
-t = {b: json.load(open(f"{out}/{b}/summary.json"))["mean_drive_torque_Nm"] for b in ("it245", "bionic")}
+t = {b: json.load(open(f"{out}/{b}/summary.json"))["metrics"]["drive_torque_mean"]["value"] for b in ("it245", "bionic")}
 print(f"mean drive torque: IT245 {t['it245']:.2f} N m, bionic {t['bionic']:.2f} N m, "
       f"bionic - IT245 = {100 * (t['bionic'] - t['it245']) / t['it245']:+.1f} %")
 print("(quick scale: for comparing blades in one bed, not the paper's absolute torques; docs/tillage.md)")
 PY
-echo "Tillage results in $OUT/: it245/ bionic/ (timeseries.csv, summary.json)"
+echo "Tillage results in $OUT/it245/ and $OUT/bionic/: summary.json (every metric with its unit), timeseries.csv,"
+echo "  plots $OUT/it245/torque_vs_angle.png, three_axis.png, disturbed_profiles.png (same names for bionic/),"
+echo "  ParaView $OUT/it245/vtk/soil.pvd + blade.pvd"

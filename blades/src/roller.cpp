@@ -5,9 +5,37 @@
 #include <cmath>
 
 #include "biotill/common/atomic_write.hpp"
+#include "biotill/blades/blade.hpp"
 #include "biotill/common/error.hpp"
+#include "biotill/geometry/checks.hpp"
 
 namespace biotill::blades {
+
+RollerSpec roller_preset(const std::string& name) {
+  if (name == "seed000") return {10, 1, 80, 72, HandPattern::Split};
+  if (name == "seed002") return {10, 2, 33, 72, HandPattern::Alternate};
+  throw InputError("roller preset '" + name + "' is not known (valid: seed000, seed002)");
+}
+
+geometry::TriMesh build_roller_mesh(const std::string& type, const std::vector<std::string>& settings,
+                                    const RollerSpec& spec) {
+  const auto placements = place_blades(spec);
+  Params p = blade_params(type);
+  for (const auto& t : settings) p.assign(t);
+  p.set("hand", "right");
+  const Blade right = build_blade(type, p);
+  p.set("hand", "left");
+  const Blade left = build_blade(type, p);
+  geometry::TriMesh all = roller_mesh(right.mesh, left.mesh, placements);
+  const geometry::MeshCheck c = geometry::check_mesh(all);
+  if (!c.valid()) {
+    std::string why;
+    for (const auto& e : c.problems) why += (why.empty() ? "" : "; ") + e;
+    throw InputError("the blades of this roller overlap or the mesh is invalid: " + why +
+                     " (increase the flange spacing or change the phase step)");
+  }
+  return all;
+}
 
 HandPattern parse_hand_pattern(const std::string& s) {
   if (s == "alternate") return HandPattern::Alternate;

@@ -45,11 +45,7 @@ Runner setup_roller(CLI::App& sub) {
                                      "placements.csv");
   return [=]() -> int {
     blades::RollerSpec s;
-    if (a->preset == "seed000") {
-      s = {10, 1, 80, 72, blades::HandPattern::Split};
-    } else if (a->preset == "seed002") {
-      s = {10, 2, 33, 72, blades::HandPattern::Alternate};
-    }
+    if (a->preset != "none") s = blades::roller_preset(a->preset);
     if (a->preset == "none" || ob->count()) s.blades = a->blades;
     if (a->preset == "none" || op->count()) s.per_flange = a->per_flange;
     if (a->preset == "none" || os->count()) s.flange_spacing_mm = a->spacing;

@@ -1,9 +1,12 @@
-// biotill till: a small IT245 run writes timeseries.csv and summary.json with
-// a positive (resisting) torque and reuses the cached bed; bad input (unknown
-// soil, depth beyond the bin, malformed --bin) exits 2 naming what is wrong.
+// biotill till: a small IT245 run writes timeseries.csv, summary.json with
+// a positive (resisting) torque, PNG plots and VTK, and reuses the cached bed;
+// the same run from a YAML deck; bad input (unknown soil, malformed --bin,
+// misspelt deck key) exits 2 naming what is wrong.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+
+#include <fstream>
 
 #include "run_cli.hpp"
 
@@ -27,14 +30,42 @@ TEST(TillCli, SmallRunWritesSummaryAndReusesTheBed) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("settled in"), std::string::npos) << r.err;
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
-  EXPECT_GT(j["mean_drive_torque_Nm"].get<double>(), 0.0);  // the soil resists the rotation
-  EXPECT_NEAR(j["speed_ratio"].get<double>(), j["radius_m"].get<double>() * 240 * 2 * M_PI / 60 / 0.5, 1e-9);
+  const auto& m = j["metrics"];
+  EXPECT_GT(m["drive_torque_mean"]["value"].get<double>(), 0.0);  // the soil resists the rotation
+  EXPECT_NEAR(m["kinematics_speed_ratio"]["value"].get<double>(),
+              j["setup"]["radius_m"].get<double>() * 240 * 2 * M_PI / 60 / 0.5, 1e-9);
   EXPECT_NE(slurp(out / "timeseries.csv").find("drive_torque_Nm"), std::string::npos);
+  for (const char* f : {"torque_vs_angle.png", "three_axis.png", "disturbed_profiles.png", "vtk/soil.pvd",
+                        "vtk/blade.pvd"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_NE(r.out.find("plots:"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("particle-steps/s"), std::string::npos) << r.err;  // progress
   auto again = run_cli(args);
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.err.find("from the cache"), std::string::npos) << again.err;
-  EXPECT_EQ(nlohmann::json::parse(slurp(out / "summary.json"))["mean_drive_torque_Nm"], j["mean_drive_torque_Nm"]);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "summary.json"))["metrics"]["drive_torque_mean"], m["drive_torque_mean"]);
+  // The same run as a deck; the command line wins over the deck.
+  const fs::path deck = out / "run.yaml", out2 = fresh("deck");
+  {
+    std::ofstream d(deck);
+    d << "blade: it245\nrpm: 240\nspeed: 0.5\ndepth: 60\nbin: 0.4x0.15x0.16\nvtk-frames: 0\ncache: "
+      << cache.string() << "\nout: " << out2.string() << "\n";
+  }
+  auto fromdeck = run_cli("till " + deck.string());
+  ASSERT_EQ(fromdeck.code, 0) << fromdeck.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(out2 / "summary.json"))["metrics"]["drive_torque_mean"],
+            m["drive_torque_mean"]);
+  EXPECT_FALSE(fs::exists(out2 / "vtk"));
+  {
+    std::ofstream d(deck);
+    d << "blade: it245\nrmp: 240\n";
+  }
+  auto typo = run_cli("till " + deck.string() + " --out " + out2.string());
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_NE(typo.err.find("run.yaml:2: key 'rmp'"), std::string::npos) << typo.err;
+  EXPECT_NE(typo.err.find("did you mean 'rpm'"), std::string::npos) << typo.err;
   fs::remove_all(out);
+  fs::remove_all(out2);
   fs::remove_all(cache);
 }
 
@@ -59,7 +90,7 @@ TEST(TillCli, BladeMeshFileIsTilledAsItIs) {
                    (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
-  EXPECT_EQ(j["blade"], "it245");
-  EXPECT_GT(j["mean_drive_torque_Nm"].get<double>(), 0.0);
+  EXPECT_EQ(j["setup"]["blade"], "it245");
+  EXPECT_GT(j["metrics"]["drive_torque_mean"]["value"].get<double>(), 0.0);
   fs::remove_all(dir);
 }

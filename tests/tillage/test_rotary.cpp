@@ -4,6 +4,7 @@
 // 140 mm than at 60 mm depth; at 320 rpm than at 160 rpm).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,9 @@
 #include "biotill/common/error.hpp"
 #include "biotill/geometry/mesh_io.hpp"
 #include "biotill/tillage/rotary.hpp"
+#include "biotill/tillage/rotary_report.hpp"
+
+#include <nlohmann/json.hpp>
 
 using namespace biotill;
 using namespace biotill::tillage;
@@ -172,9 +176,36 @@ TEST(TillageRotary, It245InQuickYrdLoam) {
   // The acceptance (seed 000 Table 9 trends).
   EXPECT_GT(R.deep.mean_drive_torque, r.mean_drive_torque) << "140 mm vs 60 mm at 160 rpm";
   EXPECT_GT(R.deep_fast.mean_drive_torque, R.deep.mean_drive_torque) << "320 rpm vs 160 rpm at 140 mm";
+  // Metrics of the 140 mm run (rotary_report.hpp).
+  const RotaryReport rep = report_rotary(R.deep, spec(0.14, 160), run_bed());
+  const double rnom = run_bed().preset.nominal_radius;
+  std::printf("140 mm: disturbed longitudinal %.4f m^2 (max depth %.3f m), cross-section %.4f m^2, OMI %.3f, "
+              "zone speed %.3f m/s, thrown %zu, wear %.3g m^3\n",
+              rep.longitudinal.area_m2, *std::max_element(rep.longitudinal.depth_m.begin(), rep.longitudinal.depth_m.end()),
+              rep.cross_section.area_m2, rep.mixing ? rep.mixing->omi : -1.0, rep.intensity.mean_speed_m_s,
+              rep.thrown.crossed_count, rep.wear.total_m3);
+  // The disturbed boundary reaches the tillage depth, not the floor (the
+  // deepest centre lies within a particle diameter of 140 mm).
+  const double dmax = *std::max_element(rep.longitudinal.depth_m.begin(), rep.longitudinal.depth_m.end());
+  EXPECT_GT(dmax, 0.14 - 2 * rnom);
+  EXPECT_LT(dmax, 0.14 + 2 * rnom);
+  // Cross-section: at least the blade's width x half the depth, at most the bin's width x depth.
+  EXPECT_GT(rep.cross_section.area_m2, 0.5 * rep.tilled_width_m * 0.14);
+  EXPECT_LT(rep.cross_section.area_m2, run_bed().size.width * 0.14);
+  EXPECT_GT(rep.longitudinal.area_m2, 0.5 * (R.deep.cut_x_hi - R.deep.cut_x_lo) * 0.14);
+  ASSERT_TRUE(rep.mixing.has_value());
+  EXPECT_GT(rep.mixing->omi, 0.05);  // an untouched bed has OMI 0 (test_mixing)
+  EXPECT_LE(rep.mixing->omi, 1.0);
+  EXPECT_GT(rep.intensity.mean_speed_m_s, 0.0);
+  EXPECT_GT(rep.wear.total_m3, 0.0);
+  double fsum = 0;
+  for (double f : rep.wear.fraction) fsum += f;
+  EXPECT_NEAR(fsum, 1.0, 1e-12);
+  EXPECT_NEAR(rep.torque.mean_Nm, R.deep.mean_drive_torque, 1e-9 * R.deep.mean_drive_torque);
+  EXPECT_NEAR(rep.power_W, R.deep.mean_drive_torque * 160 * 2 * M_PI / 60, 1e-6 * rep.power_W);
   // Output files
   const auto dir = std::filesystem::temp_directory_path() / ("biotill_test_rotary_" + std::to_string(::getpid()));
-  write_rotary(dir, r, spec(0.06, 160), run_bed());
+  const auto plots = write_rotary(dir, r, spec(0.06, 160), run_bed());
   std::ifstream csv(dir / "timeseries.csv");
   std::string line, header;
   while (std::getline(csv, line))
@@ -182,8 +213,21 @@ TEST(TillageRotary, It245InQuickYrdLoam) {
       header = line;
       break;
     }
-  EXPECT_EQ(header, "t_s,angle_rad,shaft_x_m,Fx_N,Fy_N,Fz_N,Ty_Nm,drive_torque_Nm");
-  EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
+  EXPECT_EQ(header,
+            "t_s,angle_rad,shaft_x_m,Fx_N,Fy_N,Fz_N,Ty_Nm,drive_torque_Nm,torque_per_blade_Nm,F1_horizontal_N,"
+            "F2_vertical_N,F3_lateral_N");
+  ASSERT_EQ(plots.size(), 3u);
+  for (const auto& p : plots) EXPECT_GT(std::filesystem::file_size(p), 10000u) << p;
+  std::ifstream js(dir / "summary.json");
+  const auto j = nlohmann::json::parse(js);
+  EXPECT_EQ(j["metrics"]["drive_torque_mean"]["unit"], "N.m");
+  EXPECT_NEAR(j["metrics"]["drive_torque_mean"]["value"].get<double>(), r.mean_drive_torque, 1e-9);
+  EXPECT_EQ(j["metrics"]["disturbed_longitudinal_area"]["unit"], "m^2");
+  EXPECT_TRUE(j["metrics"].contains("mixing_omi"));
+  EXPECT_TRUE(j["metrics"].contains("wear_bending_zone_volume"));
+  EXPECT_EQ(j["setup"]["soil"]["preset"], "yrd-loam");
+  for (const char* f : {"torque_vs_angle.csv", "disturbed_profiles.csv", "blade_wear.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   std::filesystem::remove_all(dir);
 }
 

@@ -6,16 +6,16 @@
 // gives a positive drive torque (docs/tillage.md "Sign conventions").
 #include "biotill/tillage/rotary.hpp"
 
-#include <nlohmann/json.hpp>
+#include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
 #include "biotill/blades/blade.hpp"
-#include "biotill/common/atomic_write.hpp"
-#include "biotill/common/csv.hpp"
 #include "biotill/common/error.hpp"
+#include "biotill/dem/vtk.hpp"
 #include "biotill/geometry/mesh_io.hpp"
 
 namespace biotill::tillage {
@@ -130,17 +130,95 @@ RotaryResult plan_rotary(const SoilBed& bed, const RotarySpec& s) {
                      " rpm and " + std::to_string(s.speed) + " m/s: needs " +
                      mm(front_end + 2 * rmin) + " (bite " + mm(r.bite_length) + " per revolution)");
   }
+  // The soil cut in the window: the tip path below the surface in the bin.
+  r.cut_x_lo = b.length, r.cut_x_hi = 0;
+  for (double t = r.t_steady; t <= r.t_end; t += T / 3600) {
+    const double xt = r.start_x + s.speed * t + R * std::cos(r.omega * t);
+    const double zt = r.shaft_height - R * std::sin(r.omega * t);
+    if (zt < surface && xt >= 0 && xt <= b.length) r.cut_x_lo = std::min(r.cut_x_lo, xt), r.cut_x_hi = std::max(r.cut_x_hi, xt);
+  }
+  if (r.cut_x_hi <= r.cut_x_lo) throw NumericalError("rotary test: the tip does not cut the soil in the steady window (internal)");
   // Step: the bed's, capped so the tip moves at most 0.1 r_min per step.
   r.dt = s.dt > 0 ? s.dt : std::min(bed.dt, 0.1 * rmin / (R * w + s.speed));
   r.steps = long(std::ceil(r.t_end / r.dt));
   return r;
 }
 
+namespace {
+
+// Per-particle tracking for the disturbance metrics (RotaryResult::soil),
+// indexed by engine id = bed index (bed_simulation).
+void init_track(SoilTrack& tr, const dem::Simulation& sim, const SoilBed& bed) {
+  const auto& p = sim.particles();
+  const std::size_t n = bed.particles.size();
+  tr.x0.assign(n, {});
+  tr.mass.assign(n, 0);
+  tr.radius.assign(n, 0);
+  tr.material.assign(n, 0);
+  tr.max_speed.assign(n, 0);
+  double rmax = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto id = std::size_t(p.id[i]);
+    tr.x0[id] = p.x[i];
+    tr.mass[id] = p.mass[i];
+    tr.radius[id] = p.radius[i];
+    tr.material[id] = p.type[i];
+    rmax = std::max(rmax, p.radius[i]);
+  }
+  tr.x_peak = tr.x0;
+  tr.throw_plane_z = bed.size.depth + rmax;
+}
+
+void sample_track(SoilTrack& tr, const dem::Simulation& sim, bool in_contact, bool in_window, double& zone_sum,
+                  double& zone_n, long& zone_samples) {
+  const auto& p = sim.particles();
+  double sum = 0;
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto id = std::size_t(p.id[i]);
+    const double sp = norm(p.v[i]);
+    // From the first contact on: a cached bed restarts without contact
+    // history and jolts briefly (KE ~0.2 J for 13 k quick particles).
+    if (in_contact) tr.max_speed[id] = std::max(tr.max_speed[id], sp);
+    if (p.x[i].z > tr.x_peak[id].z) tr.x_peak[id] = p.x[i];
+    if (!in_window) continue;
+    const dem::Vec3& x = p.x[i];
+    if (x.x >= tr.zone_lo.x && x.x <= tr.zone_hi.x && x.y >= tr.zone_lo.y && x.y <= tr.zone_hi.y &&
+        x.z >= tr.zone_lo.z && x.z <= tr.zone_hi.z) {
+      sum += sp;
+      ++inside;
+      tr.zone_max_speed = std::max(tr.zone_max_speed, sp);
+    }
+  }
+  if (in_window && inside > 0) {
+    zone_sum += sum / double(inside);
+    zone_n += double(inside);
+    ++zone_samples;
+  }
+}
+
+void finish_track(SoilTrack& tr, const dem::Simulation& sim) {
+  const auto& p = sim.particles();
+  tr.x_final.assign(tr.x0.size(), {});
+  tr.v_final.assign(tr.x0.size(), {});
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    tr.x_final[std::size_t(p.id[i])] = p.x[i];
+    tr.v_final[std::size_t(p.id[i])] = p.v[i];
+  }
+  for (const auto& b : sim.bonds()) {
+    tr.bond_ids.push_back({b.a, b.b});
+    tr.bond_intact.push_back(b.state.broken ? 0 : 1);
+  }
+}
+
+}  // namespace
+
 RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   RotaryResult r = plan_rotary(bed, s);
   const BinSize& b = bed.size;
   const geometry::Box box = geometry::bounding_box(s.blade_mm);
   const double sign = r.omega > 0 ? 1.0 : -1.0;
+  const auto wall0 = std::chrono::steady_clock::now();
 
   auto sim = bed_simulation(bed, r.dt, s.threads);
   // Blade mesh in m, turned about the shaft so that its tip (the vertex of
@@ -165,9 +243,22 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   const double omega = r.omega, vel = s.speed;
   mesh.set_rotation({r.start_x, 0.5 * b.width, r.shaft_height}, {0, 1, 0}, [omega](double) { return omega; });
   mesh.set_translation([vel](double) { return dem::Vec3{vel, 0, 0}; });
+  if (!(s.wear_constant >= 0)) throw InputError("rotary test: wear_constant must be >= 0 (1/Pa)");
+  mesh.track_loads(s.wear_constant);
   sim->add_mesh(std::move(mesh));
   r.particles = sim->particles().size();
-  sim->add_observer(s.sample_every, [&r, sign](const dem::Simulation& sm) {
+
+  // Disturbance-intensity zone: the furrow stretch cut in the steady window.
+  SoilTrack& tr = r.soil;
+  init_track(tr, *sim, bed);
+  const double rnom = bed.preset.nominal_radius;
+  const double half_w = 0.5 * (box.max[1] - box.min[1]) * 1e-3 + 2 * rnom;
+  tr.zone_lo = {r.cut_x_lo, 0.5 * b.width - half_w, b.depth - s.depth};
+  tr.zone_hi = {r.cut_x_hi, 0.5 * b.width + half_w, b.depth};
+  double zone_sum = 0, zone_n = 0;
+  long zone_samples = 0;
+
+  sim->add_observer(s.sample_every, [&, sign](const dem::Simulation& sm) {
     const dem::MeshWall& m = sm.mesh(0);
     TorqueSample q;
     q.t = sm.time();
@@ -178,8 +269,54 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
     q.torque_y = tq.y;
     q.drive_torque = -sign * tq.y;
     r.series.push_back(q);
+    sample_track(tr, sm, q.t >= r.t_entry, q.t >= r.t_steady, zone_sum, zone_n, zone_samples);
   });
-  sim->run(r.steps);
+  std::vector<dem::PvdEntry> pvd;
+  const bool vtk = !s.vtk_dir.empty() && s.vtk_every > 0;
+  if (vtk) {
+    std::error_code ec;
+    std::filesystem::create_directories(s.vtk_dir, ec);
+    if (ec) throw IoError("rotary test: cannot create " + s.vtk_dir.string() + ": " + ec.message());
+    sim->add_observer(s.vtk_every, [&](const dem::Simulation& sm) {
+      const std::string stem = fmt::format("{:06d}", r.vtk_frames++);
+      dem::write_particles_vtp(s.vtk_dir / ("soil_" + stem + ".vtp"), sm);
+      dem::write_mesh_vtp(s.vtk_dir / ("blade_" + stem + ".vtp"), sm.mesh(0));
+      pvd.push_back({sm.time(), stem});
+    });
+  }
+  // In chunks of about a wall second for the progress callback.
+  long done = 0, chunk = std::max<long>(1, std::min<long>(r.steps, 20));
+  while (done < r.steps) {
+    const long n = std::min(chunk, r.steps - done);
+    const auto c0 = std::chrono::steady_clock::now();
+    sim->run(n);
+    done += n;
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (secs < 0.5) chunk *= 2;
+    if (s.progress) {
+      dem::RunProgress pr;
+      pr.step = done, pr.total_steps = r.steps, pr.sim_time_s = sim->time();
+      pr.particle_steps_per_s = double(r.particles) * double(n) / std::max(secs, 1e-9);
+      pr.eta_s = total / double(done) * double(r.steps - done);
+      s.progress(pr);
+    }
+  }
+  finish_track(tr, *sim);
+  if (zone_samples > 0) tr.zone_mean_speed = zone_sum / double(zone_samples);
+  tr.zone_mean_particles = zone_samples > 0 ? zone_n / double(zone_samples) : 0;
+  const dem::MeshWall& m = sim->mesh(0);
+  r.triangle_wear_m3.resize(m.loads().size());
+  for (std::size_t t = 0; t < r.triangle_wear_m3.size(); ++t) r.triangle_wear_m3[t] = m.loads().wear_volume(int(t));
+  if (vtk) {
+    std::vector<dem::PvdEntry> soil, blade;
+    for (const auto& e : pvd) {
+      soil.push_back({e.time_s, "soil_" + e.file + ".vtp"});
+      blade.push_back({e.time_s, "blade_" + e.file + ".vtp"});
+    }
+    dem::write_pvd(s.vtk_dir / "soil.pvd", soil);
+    dem::write_pvd(s.vtk_dir / "blade.pvd", blade);
+  }
   double n = 0;
   for (const auto& q : r.series) {
     if (q.t < r.t_steady) continue;
@@ -191,45 +328,8 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   if (n == 0) throw NumericalError("rotary test: no samples in the steady window; lower sample_every");
   r.mean_drive_torque /= n, r.mean_fx /= n, r.mean_fy /= n, r.mean_fz /= n;
   r.mean_power = r.mean_drive_torque * std::abs(r.omega);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
-}
-
-void write_rotary(const std::filesystem::path& dir, const RotaryResult& r, const RotarySpec& s, const SoilBed& bed) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw IoError("rotary test: cannot create " + dir.string() + ": " + ec.message());
-  std::vector<std::vector<double>> rows;
-  for (const auto& q : r.series)
-    rows.push_back({q.t, q.angle, q.shaft_x, q.fx, q.fy, q.fz, q.torque_y, q.drive_torque});
-  write_numeric_csv(dir / "timeseries.csv",
-                    {"t_s", "angle_rad", "shaft_x_m", "Fx_N", "Fy_N", "Fz_N", "Ty_Nm", "drive_torque_Nm"}, rows,
-                    {"rotary tillage test, soil preset " + bed.preset.name + " (" + scale_name(bed.preset.scale) + ")",
-                     "F: soil on blade (x travel, y shaft, z up); Ty about +y; drive torque > 0 resists rotation"});
-  nlohmann::json j;
-  j["units"] = "SI (m, s, N, N m, W, rad/s)";
-  j["blade"] = s.blade_name;
-  j["soil"] = {{"preset", bed.preset.name}, {"scale", scale_name(bed.preset.scale)}, {"particles", r.particles},
-               {"bulk_density_kg_m3", bed.bulk_density}, {"key", bed.key}};
-  j["rpm"] = s.rpm;
-  j["speed_m_s"] = s.speed;
-  j["depth_m"] = s.depth;
-  j["rotation"] = s.rotation == Rotation::forward ? "forward" : "reverse";
-  j["omega_rad_s"] = r.omega;
-  j["radius_m"] = r.radius;
-  j["shaft_height_m"] = r.shaft_height;
-  j["speed_ratio"] = r.speed_ratio;
-  j["bite_length_m"] = r.bite_length;
-  j["t_entry_s"] = r.t_entry;
-  j["t_steady_s"] = r.t_steady;
-  j["t_end_s"] = r.t_end;
-  j["dt_s"] = r.dt;
-  j["steps"] = r.steps;
-  j["mean_drive_torque_Nm"] = r.mean_drive_torque;
-  j["peak_drive_torque_Nm"] = r.peak_drive_torque;
-  j["mean_force_N"] = {r.mean_fx, r.mean_fy, r.mean_fz};
-  j["mean_power_W"] = r.mean_power;
-  j["warnings"] = r.warnings;
-  write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
 }
 
 }  // namespace biotill::tillage

@@ -40,6 +40,13 @@ void Summary::add_flag(const std::string& key, bool value) { slot(key) = {{"valu
 
 void Summary::add_warning(const std::string& text) { doc_["warnings"].push_back(text); }
 
+void Summary::set_setup(const nlohmann::ordered_json& setup) {
+  nlohmann::ordered_json d = {{"format", doc_["format"]}, {"version", doc_["version"]}, {"setup", setup}};
+  d["metrics"] = doc_["metrics"];
+  d["warnings"] = doc_["warnings"];
+  doc_ = std::move(d);
+}
+
 std::string Summary::dump() const { return doc_.dump(2) + "\n"; }
 
 void Summary::write(const std::filesystem::path& path) const { write_file_atomic(path, dump()); }

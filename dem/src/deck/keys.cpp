@@ -1,5 +1,7 @@
 #include "keys.hpp"
 
+#include "biotill/common/spelling.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -178,32 +180,9 @@ std::vector<std::string> child_keys(const std::string& parent) {
   return out;
 }
 
-namespace {
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> d(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t prev = d[0];
-    d[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t t = d[j];
-      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      prev = t;
-    }
-  }
-  return d[b.size()];
-}
-}  // namespace
 
 std::string closest_key(const std::string& parent, const std::string& key) {
-  std::string best;
-  std::size_t bd = std::string::npos;
-  for (const auto& c : child_keys(parent)) {
-    const std::size_t d = edit_distance(key, c);
-    if (d < bd) bd = d, best = c;
-  }
-  // A misspelling: at most a third of the letters wrong (at least 2 allowed).
-  return bd <= std::max<std::size_t>(2, key.size() / 3) ? best : "";
+  return closest_spelling(key, child_keys(parent));
 }
 
 }  // namespace biotill::dem::detail

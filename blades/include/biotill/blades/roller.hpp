@@ -37,6 +37,18 @@ struct Placement {
   geometry::Vec3 translation_mm{0, 0, 0};
 };
 
+/// Roller layouts of the seeds: "seed000" (10 blades, 1 per flange, 80 mm
+/// apart, 72 deg steps, split hands: the 0.8 m double spiral) and "seed002"
+/// (herringbone: 10 blades, 2 per flange 180 deg apart, 33 mm, 72 deg,
+/// alternate hands). InputError naming the valid ones otherwise.
+RollerSpec roller_preset(const std::string& name);
+
+/// Right and left blades of `type` (blades/blade.hpp) with `settings`
+/// ("key=value") on the placements of `spec`, as one mesh (mm, roller frame).
+/// InputError when the blades overlap (the mesh check fails).
+geometry::TriMesh build_roller_mesh(const std::string& type, const std::vector<std::string>& settings,
+                                    const RollerSpec& spec);
+
 /// InputError for blades < 1, per_flange < 1, blades not a multiple of
 /// per_flange, spacing <= 0.
 std::vector<Placement> place_blades(const RollerSpec& spec);

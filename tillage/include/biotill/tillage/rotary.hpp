@@ -7,8 +7,13 @@
 // w > 0 forward (down-cut: the tip moves backward at the bottom), w < 0 reverse.
 // SI units; blade meshes come in millimetres (blade frame, docs/blades.md).
 #include <filesystem>
+#include <array>
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "biotill/dem/run.hpp"
 
 #include "biotill/geometry/mesh.hpp"
 #include "biotill/tillage/soil_bin.hpp"
@@ -31,6 +36,21 @@ struct RotarySpec {
   long sample_every = 10;         ///< steps between samples
   double dt = 0;                  ///< s; 0 = bed dt, capped so the tip moves <= 0.1 r_min per step
   int threads = 1;
+  /// Blades on the shaft (a roller from blades/roller.hpp: 10 in seed 000);
+  /// the per-blade torque is the shaft torque / blade_count.
+  int blade_count = 1;
+  /// Blades per flange Z for the bite length S = 2 pi v / (Z w) (seed 002 eq 2).
+  int blades_per_flange = 1;
+  /// Archard wear constant alpha_s of the blade, 1/Pa (m^3 per N m of sliding,
+  /// seed 002 eq 9). Assumed: K/H = 1e-4 / 5 GPa for 65Mn steel in abrasive
+  /// soil; region fractions do not depend on it.
+  double wear_constant = 2e-14;
+  /// VTK snapshots (particles + blade, .vtp and a .pvd collection for
+  /// ParaView) into this folder every vtk_every steps; empty or 0: none.
+  std::filesystem::path vtk_dir;
+  long vtk_every = 0;
+  /// Called about once a wall second with step, rate and ETA (stderr in the CLI).
+  std::function<void(const dem::RunProgress&)> progress;
   /// Neighbouring blade triangles with |n_a . n_b| >= this count as one face
   /// (MeshWall curvature, LIGGGHTS `curvature`): the blade's bend is finely
   /// faceted and a soil particle larger than the facets must not collect one
@@ -57,6 +77,28 @@ struct TorqueSample {
   double drive_torque = 0;  ///< N m, torque the shaft must supply: -torque_y * sign(w) (> 0 resists)
 };
 
+/// Per bed particle (index = bed particle index = engine id), SI units.
+struct SoilTrack {
+  std::vector<dem::Vec3> x0;        ///< position at t = 0, m
+  std::vector<dem::Vec3> x_peak;    ///< position when highest above the throw plane, m
+  std::vector<dem::Vec3> x_final;   ///< m
+  std::vector<dem::Vec3> v_final;   ///< m/s
+  std::vector<double> max_speed;    ///< largest sampled |v| from the first blade contact on, m/s
+  std::vector<double> mass, radius; ///< kg, m
+  std::vector<int> material;
+  double throw_plane_z = 0;         ///< m: surface + largest radius (a particle wholly out of the bed)
+  /// Disturbance-intensity zone (seed 003's collection zone): the soil cut in
+  /// the steady window (cut_x_lo..cut_x_hi), blade width + 2 radii each side,
+  /// the tilled depth.
+  dem::Vec3 zone_lo, zone_hi;
+  double zone_mean_speed = 0;       ///< m/s, time mean over the window's samples of the zone mean |v|
+  double zone_max_speed = 0;        ///< m/s, largest |v| seen in the zone in the window
+  double zone_mean_particles = 0;
+  /// Intact and broken bonds at the end (engine ids), for fragmentation.
+  std::vector<std::array<std::int64_t, 2>> bond_ids;
+  std::vector<char> bond_intact;
+};
+
 struct RotaryResult {
   std::vector<TorqueSample> series;
   double omega = 0;             ///< rad/s, signed about +y
@@ -68,6 +110,9 @@ struct RotaryResult {
   double t_entry = 0;           ///< s, first soil contact of the tip (kinematics)
   double t_steady = 0;          ///< s, window start: half a revolution after entry (the first, partial bite is skipped)
   double t_end = 0;             ///< s
+  /// x range (m) of the soil the tip cuts in the steady window: where its
+  /// path is below the surface inside the bin (kinematics).
+  double cut_x_lo = 0, cut_x_hi = 0;
   double dt = 0;                ///< s
   long steps = 0;
   std::size_t particles = 0;
@@ -76,6 +121,10 @@ struct RotaryResult {
   double mean_fx = 0, mean_fy = 0, mean_fz = 0;  ///< N over the steady window
   double mean_power = 0;        ///< W, mean drive torque x |w|
   std::vector<std::string> warnings;  ///< e.g. lambda <= 1
+  SoilTrack soil;               ///< per bed particle, for the disturbance metrics
+  std::vector<double> triangle_wear_m3;  ///< Archard wear per blade triangle over the run
+  int vtk_frames = 0;
+  double wall_s = 0;            ///< wall seconds of the run (bed excluded)
 };
 
 /// Checks the spec against the bed and fills the kinematics of the result
@@ -89,9 +138,11 @@ RotaryResult plan_rotary(const SoilBed& bed, const RotarySpec& spec);
 /// the skipped and the steady revolutions.
 RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& spec);
 
-/// timeseries.csv (t_s, angle_rad, shaft_x_m, Fx_N, Fy_N, Fz_N, Ty_Nm,
-/// drive_torque_Nm) and summary.json, written atomically into dir.
-void write_rotary(const std::filesystem::path& dir, const RotaryResult& r, const RotarySpec& spec,
-                  const SoilBed& bed);
+/// Writes atomically into dir: timeseries.csv (forces, torques, seed 002
+/// three-axis components), torque_vs_angle.csv, disturbed_profiles.csv,
+/// blade_wear.csv, summary.json (every metric of rotary_report.hpp with its
+/// unit) and the PNG plots; returns the plot paths.
+std::vector<std::filesystem::path> write_rotary(const std::filesystem::path& dir, const RotaryResult& r,
+                                                const RotarySpec& spec, const SoilBed& bed);
 
 }  // namespace biotill::tillage

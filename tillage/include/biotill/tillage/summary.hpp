@@ -29,6 +29,8 @@ class Summary {
   void add_series(const std::string& key, const std::vector<double>& values, const std::string& unit);
   void add_flag(const std::string& key, bool value);
   void add_warning(const std::string& text);
+  /// A free-form "setup" object (the run's inputs), written before "metrics".
+  void set_setup(const nlohmann::ordered_json& setup);
 
   const nlohmann::ordered_json& json() const { return doc_; }
   std::string dump() const;
