@@ -18,4 +18,8 @@ biotill_add_library(tillage
     src/soil_bin.cpp
     src/bed_cache.cpp
     src/rotary.cpp
-  DEPS biotill_dem biotill_blades biotill_geometry biotill_common nlohmann_json::nlohmann_json fmt::fmt)
+    src/calib_util.cpp
+    src/chisel.cpp
+    src/shear_box.cpp
+    src/slide_plate.cpp
+  DEPS biotill_dem biotill_blades biotill_plot biotill_geometry biotill_common nlohmann_json::nlohmann_json fmt::fmt)

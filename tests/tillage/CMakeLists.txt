@@ -17,3 +17,6 @@ biotill_add_test(test_tillage_bin
 biotill_add_test(test_tillage_rotary
   SOURCES test_rotary.cpp
   DEPS biotill_tillage)
+biotill_add_test(test_tillage_calib
+  SOURCES test_chisel.cpp test_shear_box.cpp test_slide_plate.cpp
+  DEPS biotill_tillage)

@@ -40,6 +40,14 @@ void Summary::add_flag(const std::string& key, bool value) { slot(key) = {{"valu
 
 void Summary::add_warning(const std::string& text) { doc_["warnings"].push_back(text); }
 
+void Summary::add_info(const std::string& key, const std::string& value) {
+  if (key.empty()) throw InputError("summary info key is empty");
+  auto& info = doc_["info"];
+  if (info.is_null()) info = nlohmann::ordered_json::object();
+  if (info.contains(key)) throw InputError(fmt::format("summary info '{}' added twice", key));
+  info[key] = value;
+}
+
 std::string Summary::dump() const { return doc_.dump(2) + "\n"; }
 
 void Summary::write(const std::filesystem::path& path) const { write_file_atomic(path, dump()); }

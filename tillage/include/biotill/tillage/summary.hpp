@@ -3,6 +3,8 @@
 // §10). Layout: {"format": "biotill-tillage-summary", "version": 1,
 // "metrics": {"<key>": {"value": v, "unit": "<unit>"}, ...}, "warnings": [...]}
 // with keys in insertion order; a series is {"values": [...], "unit": ...}.
+// add_info puts text (soil preset, test name) in an "info" object, created on
+// first use so that summaries without info keep the layout above.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -29,6 +31,8 @@ class Summary {
   void add_series(const std::string& key, const std::vector<double>& values, const std::string& unit);
   void add_flag(const std::string& key, bool value);
   void add_warning(const std::string& text);
+  /// Text field in "info" (InputError on an empty or repeated key).
+  void add_info(const std::string& key, const std::string& value);
 
   const nlohmann::ordered_json& json() const { return doc_; }
   std::string dump() const;
