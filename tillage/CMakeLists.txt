@@ -22,4 +22,5 @@ biotill_add_library(tillage
     src/chisel.cpp
     src/shear_box.cpp
     src/slide_plate.cpp
+    src/repose_test.cpp
   DEPS biotill_dem biotill_blades biotill_plot biotill_geometry biotill_common nlohmann_json::nlohmann_json fmt::fmt)

@@ -18,5 +18,5 @@ biotill_add_test(test_tillage_rotary
   SOURCES test_rotary.cpp
   DEPS biotill_tillage)
 biotill_add_test(test_tillage_calib
-  SOURCES test_chisel.cpp test_shear_box.cpp test_slide_plate.cpp
+  SOURCES test_chisel.cpp test_shear_box.cpp test_slide_plate.cpp test_repose_test.cpp
   DEPS biotill_tillage)
