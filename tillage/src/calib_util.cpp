@@ -166,6 +166,14 @@ Summary calib_summary(const std::string& test, const SoilPreset& p) {
   return s;
 }
 
+void finish_summary(Summary& s, const std::filesystem::path& file, double dt, double wall_seconds,
+                    const std::vector<std::string>& warnings) {
+  s.add("dt", dt, "s");
+  s.add("wall_time", wall_seconds, "s");
+  for (const auto& w : warnings) s.add_warning(w);
+  s.write(file);
+}
+
 std::string soil_line(const std::string& title, const SoilPreset& p) {
   return title + ", soil preset " + p.name + " (" + scale_name(p.scale) + ")";
 }

@@ -96,6 +96,9 @@ const dem::ContactModelSpec& pair_law(const SoilPreset& p, int a, int b);
 
 /// A summary with info "test", "soil", "scale".
 Summary calib_summary(const std::string& test, const SoilPreset& p);
+/// Adds dt (s), wall_time (s) and the warnings, then writes `file` atomically.
+void finish_summary(Summary& s, const std::filesystem::path& file, double dt, double wall_seconds,
+                    const std::vector<std::string>& warnings);
 /// "<title>, soil preset <name> (<scale>)": the first comment line of a CSV.
 std::string soil_line(const std::string& title, const SoilPreset& p);
 

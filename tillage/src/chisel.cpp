@@ -202,12 +202,9 @@ void write_chisel(const std::filesystem::path& dir, const ChiselResult& r, const
     sm.add("seed000_measured_draft", 712, "N");  // seed 000 §4, 220 mm, 0.94 m/s, field
     sm.add("seed000_measured_draft_sd", 73, "N");
   }
-  sm.add("dt", r.dt, "s");
   sm.add("steps", double(r.steps), "count");
   sm.add("simulated_time", r.t_end, "s");
-  sm.add("wall_time", r.wall_seconds, "s");
-  for (const auto& w : r.warnings) sm.add_warning(w);
-  sm.write(dir / "summary.json");
+  detail::finish_summary(sm, dir / "summary.json", r.dt, r.wall_seconds, r.warnings);
   plot::Figure f;
   f.title = fmt::format("Chisel draft, {} ({}), {:.0f} mm, {:.2f} m/s", bed.preset.name,
                         scale_name(bed.preset.scale), s.depth * 1e3, s.speed);

@@ -127,12 +127,9 @@ void write_repose(const std::filesystem::path& dir, const ReposeResult& r, const
   sm.add("cylinder_height", r.cylinder_height, "m");
   sm.add("lift_speed", s.lift_speed, "m/s");
   sm.add("ke_per_weight", r.ke_per_weight, "1");
-  sm.add("dt", r.dt, "s");
   sm.add("steps", double(r.steps), "count");
   sm.add("simulated_time", r.t_end, "s");
-  sm.add("wall_time", r.wall_seconds, "s");
-  for (const auto& w : r.warnings) sm.add_warning(w);
-  sm.write(dir / "summary.json");
+  detail::finish_summary(sm, dir / "summary.json", r.dt, r.wall_seconds, r.warnings);
   plot::Figure f;
   f.title = fmt::format("Heap profile, {} ({}): {:.1f} deg", p.name, scale_name(p.scale), r.angle_deg);
   f.xlabel = "distance from the axis (mm)";

@@ -195,7 +195,19 @@ ShearRun shear_one(const SoilPreset& p, const ShearBoxSpec& s, const ShearBoxRes
 ShearBoxResult run_shear_box(const SoilPreset& p, const ShearBoxSpec& s) {
   const auto t0 = std::chrono::steady_clock::now();
   ShearBoxResult r = plan_shear_box(p, s);
-  for (double sigma : s.normal_stresses) r.runs.push_back(shear_one(p, s, r, sigma));
+  // A stress the soil model cannot carry (the sample collapses through the
+  // shear plane, or the lid never reaches it) is left out of the envelope
+  // with a warning; the test fails only when no stress is left.
+  for (double sigma : s.normal_stresses) {
+    try {
+      r.runs.push_back(shear_one(p, s, r, sigma));
+    } catch (const NumericalError& e) {
+      r.failed_stresses.push_back(sigma);
+      r.warnings.push_back(std::string(e.what()) + "; left out of the envelope");
+    }
+  }
+  if (r.runs.empty())
+    throw NumericalError("shear box test: no normal stress could be sheared: " + r.warnings.front());
   std::vector<double> sg, tau;
   r.particles = r.runs.front().particles;
   for (const auto& run : r.runs) {
@@ -254,6 +266,7 @@ void write_shear_box(const std::filesystem::path& dir, const ShearBoxResult& r, 
   sm.add_series("residual_shear_stress", res, "Pa");
   sm.add_series("sample_height", ht, "m");
   sm.add_series("mean_overlap", ov, "1 (of a radius)");
+  if (!r.failed_stresses.empty()) sm.add_series("failed_normal_stress", r.failed_stresses, "Pa");
   if (r.fit.points >= 2) {
     sm.add("cohesion", r.fit.cohesion, "Pa");
     sm.add("cohesion_se", r.fit.cohesion_se, "Pa");
@@ -263,10 +276,7 @@ void write_shear_box(const std::filesystem::path& dir, const ShearBoxResult& r, 
     sm.add("fit_r_squared", r.fit.r_squared, "1");
   }
   if (p.name == "yrd-loam") sm.add("seed000_measured_cohesion", 23277, "Pa");  // seed 000 Table 1
-  sm.add("dt", r.dt, "s");
-  sm.add("wall_time", r.wall_seconds, "s");
-  for (const auto& w : r.warnings) sm.add_warning(w);
-  sm.write(dir / "summary.json");
+  detail::finish_summary(sm, dir / "summary.json", r.dt, r.wall_seconds, r.warnings);
 
   const plot::Color colors[] = {plot::Color::Blue,   plot::Color::Red,  plot::Color::Green, plot::Color::Orange,
                                 plot::Color::Purple, plot::Color::Cyan, plot::Color::Gray,  plot::Color::Black};

@@ -144,10 +144,7 @@ void write_slide_plate(const std::filesystem::path& dir, const SlidePlateResult&
   sm.add("rolling_friction_contact", r.rolling_contact, "1");
   sm.add("adhesion_energy_density", r.adhesion, "J/m^3");
   sm.add("mu_ratio", r.mu_effective / r.mu_contact, "1");
-  sm.add("dt", r.dt, "s");
-  sm.add("wall_time", r.wall_seconds, "s");
-  for (const auto& w : r.warnings) sm.add_warning(w);
-  sm.write(dir / "summary.json");
+  detail::finish_summary(sm, dir / "summary.json", r.dt, r.wall_seconds, r.warnings);
   plot::Figure f;
   f.title = fmt::format("Sliding plate, {} ({}), {:.3g} kPa", p.name, scale_name(p.scale), s.normal_stress * 1e-3);
   f.xlabel = "time (s)";

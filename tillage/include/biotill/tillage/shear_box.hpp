@@ -81,7 +81,8 @@ struct ShearBoxResult {
   double area = 0;                   ///< m^2, nominal
   std::size_t particles = 0;
   double dt = 0;
-  std::vector<ShearRun> runs;
+  std::vector<ShearRun> runs;          ///< the normal stresses that could be sheared
+  std::vector<double> failed_stresses; ///< Pa, left out (reason in warnings)
   MohrCoulombFit fit;
   double wall_seconds = 0;
   std::vector<std::string> warnings;
@@ -92,6 +93,8 @@ struct ShearBoxResult {
 ShearBoxResult plan_shear_box(const SoilPreset& preset, const ShearBoxSpec& spec);
 
 /// One sample filled and consolidated afresh per normal stress (same seed).
+/// A stress whose sample collapses below the shear plane or is not reached is
+/// left out with a warning; NumericalError when none is left.
 ShearBoxResult run_shear_box(const SoilPreset& preset, const ShearBoxSpec& spec);
 
 /// DIR/summary.json, DIR/timeseries.csv (normal_stress_target_Pa, t_s,
