@@ -159,6 +159,19 @@ ChiselResult run_chisel(const SoilBed& bed, const ChiselSpec& s) {
   for (const auto& q : r.series) x.push_back(q.travel), d.push_back(q.draft), fy.push_back(q.fy), fz.push_back(q.fz);
   const auto wd = detail::window_mean(x, d, r.window_begin, r.window_end, kTest);
   r.mean_draft = wd.mean, r.sd_draft = wd.sd, r.window_samples = wd.n;
+  // Steadiness: least-squares slope of the draft over the window.
+  double sxx = 0, sxy = 0, xm = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x[i] >= r.window_begin && x[i] <= r.window_end) xm += x[i] / double(wd.n);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x[i] >= r.window_begin && x[i] <= r.window_end) sxx += (x[i] - xm) * (x[i] - xm), sxy += (x[i] - xm) * (d[i] - wd.mean);
+  r.draft_trend = sxx > 0 ? sxy / sxx : 0.0;
+  const double rise = r.draft_trend * (r.window_end - r.window_begin);
+  if (std::abs(rise) > 0.1 * std::abs(r.mean_draft))
+    r.warnings.push_back(fmt::format("the draft is not steady over the window: it changes by {:.0f} N ({:.0f} % of the "
+                                     "mean) from its start to its end (soil heaping ahead of the shank in a short or "
+                                     "narrow bin)",
+                                     rise, 100 * rise / r.mean_draft));
   r.mean_vertical = detail::window_mean(x, fz, r.window_begin, r.window_end, kTest).mean;
   r.mean_lateral = detail::window_mean(x, fy, r.window_begin, r.window_end, kTest).mean;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -196,6 +209,7 @@ void write_chisel(const std::filesystem::path& dir, const ChiselResult& r, const
   sm.add("window_samples", double(r.window_samples), "count");
   sm.add("mean_draft", r.mean_draft, "N");
   sm.add("sd_draft", r.sd_draft, "N");
+  sm.add("draft_trend", r.draft_trend, "N/m");
   sm.add("mean_vertical_force", r.mean_vertical, "N");
   sm.add("mean_lateral_force", r.mean_lateral, "N");
   if (bed.preset.name == "yrd-loam") {

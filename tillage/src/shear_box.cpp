@@ -186,6 +186,7 @@ ShearRun shear_one(const SoilPreset& p, const ShearBoxSpec& s, const ShearBoxRes
   const auto it = std::max_element(smooth.begin(), smooth.end());
   run.peak_shear_stress = *it;
   run.peak_displacement = x[std::size_t(it - smooth.begin())];
+  run.no_peak = run.peak_displacement > 0.95 * x.back();
   run.residual_shear_stress = detail::window_mean(x, tau, 0.75 * dmax, 2 * dmax, kTest).mean;
   run.mean_normal_stress = detail::window_mean(x, sg, 0, 2 * dmax, kTest).mean;
   return run;
@@ -212,6 +213,11 @@ ShearBoxResult run_shear_box(const SoilPreset& p, const ShearBoxSpec& s) {
   r.particles = r.runs.front().particles;
   for (const auto& run : r.runs) {
     sg.push_back(run.normal_stress), tau.push_back(run.peak_shear_stress);
+    if (run.no_peak)
+      r.warnings.push_back(fmt::format("at {} the shear stress still rises at the largest displacement (no peak: a "
+                                       "loose or hardening sample, or particles pinched at the box edges); the peak "
+                                       "reported is the value there",
+                                       kpa(run.normal_stress)));
     if (run.mean_overlap > 0.1)
       r.warnings.push_back(fmt::format(
           "at {} the particles overlap {:.0f} % of their radius on average (max {:.0f} %): the contact law is loaded "

@@ -74,6 +74,7 @@ struct ChiselResult {
   long steps = 0;
   std::size_t particles = 0;
   double mean_draft = 0, sd_draft = 0;      ///< N over the window (sd of the samples)
+  double draft_trend = 0;                   ///< N/m, least-squares slope of the draft over the window
   double mean_vertical = 0;                 ///< N, fz over the window (> 0 pushes the shank up)
   double mean_lateral = 0;                  ///< N, fy over the window
   long window_samples = 0;

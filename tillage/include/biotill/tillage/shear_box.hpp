@@ -69,6 +69,7 @@ struct ShearRun {
   double mean_normal_stress = 0; ///< Pa measured on the lid while shearing
   double peak_shear_stress = 0;  ///< Pa, largest smoothed shear stress
   double peak_displacement = 0;  ///< m at the peak
+  bool no_peak = false;          ///< the largest stress is at the end (still rising)
   double residual_shear_stress = 0;  ///< Pa, mean over the last quarter of the displacement
   double consolidation_time = 0; ///< s
   double sample_height = 0;      ///< m, lid above the floor at the shear start
