@@ -78,3 +78,12 @@ TEST(TillageSummary, BadInputNamesTheProblem) {
   EXPECT_FALSE(fs::exists(dir / "plain_file" / "summary.json"));
   fs::remove_all(dir);
 }
+
+TEST(TillageSummary, InfoIsAddedOnlyWhenUsed) {
+  bt::Summary s;
+  EXPECT_FALSE(s.json().contains("info"));  // the layout of summaries without info is unchanged
+  s.add_info("soil", "yrd-loam");
+  EXPECT_EQ(s.json()["info"]["soil"], "yrd-loam");
+  EXPECT_THROW_MSG(s.add_info("soil", "x"), biotill::InputError, "summary info 'soil' added twice");
+  EXPECT_THROW_MSG(s.add_info("", "x"), biotill::InputError, "info key is empty");
+}
