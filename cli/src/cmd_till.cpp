@@ -16,6 +16,7 @@
 #include "biotill/tillage/rotary.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 #include "commands.hpp"
+#include "soil_bin_args.hpp"
 #include "till_deck.hpp"
 
 namespace biotill::cli {
@@ -31,25 +32,6 @@ struct TillArgs {
   std::uint64_t seed = 1;
 };
 
-// "L x W x D" in metres, e.g. 0.8x0.25x0.2.
-tillage::BinSize parse_bin(const std::string& s) {
-  std::istringstream in(s);
-  tillage::BinSize b;
-  char x1 = 0, x2 = 0;
-  if (!(in >> b.length >> x1 >> b.width >> x2 >> b.depth) || x1 != 'x' || x2 != 'x' || !(in >> std::ws).eof() ||
-      !(b.length > 0 && b.width > 0 && b.depth > 0))
-    throw InputError("--bin '" + s + "': expected LENGTHxWIDTHxDEPTH in metres, e.g. 0.8x0.25x0.2");
-  return b;
-}
-
-std::filesystem::path default_cache() {
-  const char* xdg = std::getenv("XDG_CACHE_HOME");
-  const char* home = std::getenv("HOME");
-  if (xdg && *xdg) return std::filesystem::path(xdg) / "biotill" / "beds";
-  if (home && *home) return std::filesystem::path(home) / ".cache" / "biotill" / "beds";
-  return std::filesystem::temp_directory_path() / "biotill-beds";
-}
-
 Runner setup_till(CLI::App& sub) {
   auto a = std::make_shared<TillArgs>();
   sub.add_option("deck", a->deck,
@@ -64,7 +46,7 @@ Runner setup_till(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--scale", a->scale, "quick (larger particles, small bin) or paper")->capture_default_str();
   sub.add_option("--rotation", a->rotation, "forward (down-cut) or reverse")->capture_default_str();
-  sub.add_option("--bin", a->bin, "Bin size LENGTHxWIDTHxDEPTH in m (default: the preset's at this scale)");
+  sub.add_option("--bin", a->bin, "Bin size LENGTHxWIDTHxDEPTH in mm, e.g. 800x250x200 (default: the preset's at this scale)");
   sub.add_option("--seed", a->seed, "Seed of the bed's particle insertion")->capture_default_str();
   sub.add_option("--threads", a->threads, "OpenMP threads (results do not depend on it)")
       ->capture_default_str()
@@ -97,7 +79,7 @@ Runner setup_till(CLI::App& sub) {
     tillage::BinSpec bs;
     bs.preset = a->soil;
     bs.scale = tillage::scale_from_name(a->scale);
-    if (!a->bin.empty()) bs.size = parse_bin(a->bin);
+    if (!a->bin.empty()) bs.size = parse_bin_mm(a->bin);
     bs.seed = a->seed;
     bs.threads = a->threads;
     tillage::RotarySpec rs;
@@ -133,8 +115,7 @@ Runner setup_till(CLI::App& sub) {
     rs.depth = a->depth_mm * 1e-3;
     rs.rotation = tillage::rotation_from_name(a->rotation);
     rs.threads = a->threads;
-    std::filesystem::path cache;
-    if (!a->no_cache) cache = a->cache.empty() ? default_cache() : std::filesystem::path(a->cache);
+    const std::filesystem::path cache = bed_cache_dir(a->cache, a->no_cache);
     info(fmt::format("preparing the {} bed ({} scale){}", a->soil, a->scale,
                      cache.empty() ? "" : ", cache " + cache.string()));
     const tillage::SoilBed bed = tillage::prepare_bed(bs, cache);

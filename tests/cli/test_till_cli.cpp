@@ -24,7 +24,7 @@ fs::path fresh(const std::string& name) {
 
 TEST(TillCli, SmallRunWritesSummaryAndReusesTheBed) {
   const fs::path out = fresh("run"), cache = fresh("cache");
-  const std::string args = "till --blade it245 --rpm 240 --speed 0.5 --depth 60 --bin 0.4x0.15x0.16 --cache " +
+  const std::string args = "till --blade it245 --rpm 240 --speed 0.5 --depth 60 --bin 400x150x160 --cache " +
                            cache.string() + " --out " + out.string();
   auto r = run_cli(args);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -48,7 +48,7 @@ TEST(TillCli, SmallRunWritesSummaryAndReusesTheBed) {
   const fs::path deck = out / "run.yaml", out2 = fresh("deck");
   {
     std::ofstream d(deck);
-    d << "blade: it245\nrpm: 240\nspeed: 0.5\ndepth: 60\nbin: 0.4x0.15x0.16\nvtk-frames: 0\ncache: "
+    d << "blade: it245\nrpm: 240\nspeed: 0.5\ndepth: 60\nbin: 400x150x160\nvtk-frames: 0\ncache: "
       << cache.string() << "\nout: " << out2.string() << "\n";
   }
   auto fromdeck = run_cli("till " + deck.string());
@@ -75,9 +75,9 @@ TEST(TillCli, BadInputNamesTheProblem) {
   EXPECT_EQ(soil.code, 2);
   EXPECT_NE(soil.err.find("clay-moon"), std::string::npos) << soil.err;
   EXPECT_NE(soil.err.find("yrd-loam"), std::string::npos) << soil.err;
-  auto bin = run_cli("till --bin 0.4x0.15 --no-cache --out " + out.string());
+  auto bin = run_cli("till --bin 400x150 --no-cache --out " + out.string());
   EXPECT_EQ(bin.code, 2);
-  EXPECT_NE(bin.err.find("--bin '0.4x0.15'"), std::string::npos) << bin.err;
+  EXPECT_NE(bin.err.find("--bin '400x150'"), std::string::npos) << bin.err;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
 }
 
@@ -86,7 +86,7 @@ TEST(TillCli, BladeMeshFileIsTilledAsItIs) {
   fs::create_directories(dir);
   const fs::path stl = dir / "it245.stl";
   ASSERT_EQ(run_cli("blade it245 --out " + stl.string()).code, 0);
-  auto r = run_cli("till --blade " + stl.string() + " --depth 60 --bin 0.4x0.15x0.16 --no-cache --out " +
+  auto r = run_cli("till --blade " + stl.string() + " --depth 60 --bin 400x150x160 --no-cache --out " +
                    (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));

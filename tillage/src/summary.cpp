@@ -42,9 +42,17 @@ void Summary::add_warning(const std::string& text) { doc_["warnings"].push_back(
 
 void Summary::set_setup(const nlohmann::ordered_json& setup) {
   nlohmann::ordered_json d = {{"format", doc_["format"]}, {"version", doc_["version"]}, {"setup", setup}};
-  d["metrics"] = doc_["metrics"];
-  d["warnings"] = doc_["warnings"];
+  for (auto it = doc_.begin(); it != doc_.end(); ++it)
+    if (it.key() != "format" && it.key() != "version" && it.key() != "setup") d[it.key()] = it.value();
   doc_ = std::move(d);
+}
+
+void Summary::add_info(const std::string& key, const std::string& value) {
+  if (key.empty()) throw InputError("summary info key is empty");
+  auto& info = doc_["info"];
+  if (info.is_null()) info = nlohmann::ordered_json::object();
+  if (info.contains(key)) throw InputError(fmt::format("summary info '{}' added twice", key));
+  info[key] = value;
 }
 
 std::string Summary::dump() const { return doc_.dump(2) + "\n"; }
