@@ -18,16 +18,13 @@ biotill_add_library(tillage
     src/soil_bin.cpp
     src/bed_cache.cpp
     src/rotary.cpp
-<<<<<<< HEAD
     src/rotary_report.cpp
     src/rotary_write.cpp
     src/rotary_plots.cpp
     src/blade_regions.cpp
-=======
     src/calib_util.cpp
     src/chisel.cpp
     src/shear_box.cpp
     src/slide_plate.cpp
     src/repose_test.cpp
->>>>>>> calib
   DEPS biotill_dem biotill_blades biotill_plot biotill_geometry biotill_common nlohmann_json::nlohmann_json fmt::fmt)
