@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "biotill/blades/roller.hpp"
 #include "biotill/common/error.hpp"
 #include "biotill/geometry/mesh_io.hpp"
 #include "biotill/tillage/rotary.hpp"
@@ -202,6 +203,22 @@ TEST(TillageRotary, It245InQuickYrdLoam) {
   for (double f : rep.wear.fraction) fsum += f;
   EXPECT_NEAR(fsum, 1.0, 1e-12);
   EXPECT_NEAR(rep.torque.mean_Nm, R.deep.mean_drive_torque, 1e-9 * R.deep.mean_drive_torque);
+  // Seed 002 Fig. 10 shape: F1 peaks between the entry and just past the
+  // deepest point (53 deg there); F2 is upward (negative) first, before the
+  // deepest point and no later than the F1 peak, then downward.
+  const ResistanceShape& sh = rep.shape;
+  std::printf("140 mm 160 rpm: F1 peak %.1f N at %.1f deg (entry %.1f), F2 min %.1f N at %.1f deg, max %.1f N at "
+              "%.1f deg\n",
+              sh.f1_peak_N, sh.f1_peak_deg, sh.entry_deg, sh.f2_min_N, sh.f2_min_deg, sh.f2_max_N, sh.f2_max_deg);
+  EXPECT_NEAR(sh.entry_deg, std::asin((0.245 - 0.14) / 0.245) * 180 / M_PI, 1e-9);
+  EXPECT_GT(sh.f1_peak_N, 0);
+  EXPECT_GE(sh.f1_peak_deg, sh.entry_deg - 5);
+  EXPECT_LE(sh.f1_peak_deg, 100);
+  EXPECT_LT(sh.f2_min_N, -0.2 * sh.f1_peak_N);
+  EXPECT_LT(sh.f2_min_deg, 90);
+  EXPECT_LE(sh.f2_min_deg, sh.f1_peak_deg + 10);
+  EXPECT_GT(sh.f2_max_N, 0);
+  EXPECT_GT(sh.f2_max_deg, sh.f2_min_deg);
   EXPECT_NEAR(rep.power_W, R.deep.mean_drive_torque * 160 * 2 * M_PI / 60, 1e-6 * rep.power_W);
   // Output files
   const auto dir = std::filesystem::temp_directory_path() / ("biotill_test_rotary_" + std::to_string(::getpid()));
@@ -241,4 +258,27 @@ TEST(TillageRotary, BladeFromAMeshFile) {
   EXPECT_THROW(blade_mesh((dir / "it245.obj").string(), {"bevel=off"}), InputError);
   EXPECT_THROW(blade_mesh("it245", {"no_such_key=1"}), InputError);
   std::filesystem::remove_all(dir);
+}
+
+// A roller of two blades (1 per flange, 100 mm apart, 180 deg apart) in the
+// same bed as one blade: the report divides the shaft torque by the blade
+// count, and two blades cutting their own furrows need about twice the torque.
+TEST(TillageRotary, RollerOfTwoBladesAgainstOneBlade) {
+  BinSpec bs;
+  bs.preset = "yrd-loam";
+  bs.scale = Scale::quick;
+  bs.size = BinSize{0.4, 0.3, 0.16};
+  const SoilBed bed = prepare_bed(bs);
+  RotarySpec one = spec(0.06, 240);
+  RotarySpec two = one;
+  two.blade_mm = blades::build_roller_mesh("it245", dem_blade_settings(),
+                                           blades::RollerSpec{2, 1, 100, 180, blades::HandPattern::Split});
+  two.blade_count = 2;
+  const RotaryResult r1 = run_rotary(bed, one), r2 = run_rotary(bed, two);
+  const RotaryReport rep2 = report_rotary(r2, two, bed);
+  std::printf("one blade %.3f N m, two-blade roller %.3f N m (%.3f per blade)\n", r1.mean_drive_torque,
+              r2.mean_drive_torque, rep2.torque_per_blade.mean_Nm);
+  EXPECT_NEAR(rep2.torque_per_blade.mean_Nm, r2.mean_drive_torque / 2, 1e-12 * r2.mean_drive_torque);
+  EXPECT_GT(r2.mean_drive_torque, 1.3 * r1.mean_drive_torque);
+  EXPECT_LT(r2.mean_drive_torque, 2.7 * r1.mean_drive_torque);
 }

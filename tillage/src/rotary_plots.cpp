@@ -37,22 +37,27 @@ std::vector<std::filesystem::path> write_rotary_plots(const std::filesystem::pat
     plot::write_png(f, out.back());
   }
   {
+    // Seed 002 Fig. 10: the three components against the tip's angle.
     plot::Figure f;
-    f.title = "Three-axis resistance (seed 002 convention): " + s.blade_name;
-    f.xlabel = "shaft angle turned (deg)";
-    f.ylabel = "force (N)";
-    plot::Series h{{}, {}, "F1 horizontal (along travel)", plot::Style::Line, plot::Color::Blue, 1.5};
-    plot::Series v{{}, {}, "F2 vertical (down)", plot::Style::Line, plot::Color::Red, 1.5};
-    plot::Series l{{}, {}, "F3 lateral (along shaft)", plot::Style::Line, plot::Color::Green, 1.5};
-    for (std::size_t k = 0; k < r.series.size(); ++k) {
-      const double a = w * r.series[k].t * kDeg;
-      h.x.push_back(a), v.x.push_back(a), l.x.push_back(a);
-      h.y.push_back(rep.three_axis_series.horizontal_N[k]);
-      v.y.push_back(rep.three_axis_series.vertical_N[k]);
-      l.y.push_back(rep.three_axis_series.lateral_N[k]);
-    }
-    f.series = {h, v, l};
-    f.refs.push_back({true, w * r.t_steady * kDeg, "steady window", plot::Color::Gray});
+    f.title = "Three-axis resistance vs tip angle (seed 002 convention): " + s.blade_name;
+    f.xlabel = "tip angle from the forward horizontal (deg)";
+    f.ylabel = "force, steady-window mean per 5 deg (N)";
+    const ResistanceShape& sh = rep.shape;
+    auto curve = [](const std::vector<AngleBin>& bins, const std::string& label, plot::Color c) {
+      plot::Series out{{}, {}, label, plot::Style::Line, c, 2.0};
+      for (const auto& b : bins) {
+        out.x.push_back(0.5 * (b.angle_lo_rad + b.angle_hi_rad) * kDeg);
+        out.y.push_back(b.mean_torque_Nm);
+      }
+      return out;
+    };
+    f.series = {curve(sh.f1, "F1 horizontal (along travel)", plot::Color::Blue),
+                curve(sh.f2, "F2 vertical (down)", plot::Color::Red),
+                curve(sh.f3, "F3 lateral (along shaft)", plot::Color::Green)};
+    f.refs.push_back({true, sh.entry_deg, "tip enters", plot::Color::Gray});
+    f.refs.push_back({true, 90.0, "deepest", plot::Color::Gray});
+    f.refs.push_back({true, sh.exit_deg, "tip leaves", plot::Color::Gray});
+    f.xmin = 0, f.xmax = 360;
     out.push_back(dir / "three_axis.png");
     plot::write_png(f, out.back());
   }

@@ -42,6 +42,28 @@ std::optional<MixingIndex> tilled_mixing(const SoilTrack& tr, const RotaryResult
   }
 }
 
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+double centre_deg(const AngleBin& b) { return 0.5 * (b.angle_lo_rad + b.angle_hi_rad) * kDeg; }
+
+ResistanceShape resistance_shape(const std::vector<double>& t, const ThreeAxisResistance& f, double rpm,
+                                 TimeWindow w, std::size_t bins, double radius, double depth) {
+  ResistanceShape s;
+  s.f1 = torque_vs_angle(t, f.horizontal_N, rpm, w, bins);
+  s.f2 = torque_vs_angle(t, f.vertical_N, rpm, w, bins);
+  s.f3 = torque_vs_angle(t, f.lateral_N, rpm, w, bins);
+  s.entry_deg = std::asin(std::clamp((radius - depth) / radius, -1.0, 1.0)) * kDeg;
+  s.exit_deg = 180 - s.entry_deg;
+  for (std::size_t k = 0; k < s.f1.size(); ++k) {
+    if (k == 0 || s.f1[k].mean_torque_Nm > s.f1_peak_N) s.f1_peak_N = s.f1[k].mean_torque_Nm, s.f1_peak_deg = centre_deg(s.f1[k]);
+    if (k == 0 || s.f2[k].mean_torque_Nm < s.f2_min_N) s.f2_min_N = s.f2[k].mean_torque_Nm, s.f2_min_deg = centre_deg(s.f2[k]);
+    if (k == 0 || s.f2[k].mean_torque_Nm > s.f2_max_N) s.f2_max_N = s.f2[k].mean_torque_Nm, s.f2_max_deg = centre_deg(s.f2[k]);
+    if (k == 0 || std::abs(s.f3[k].mean_torque_Nm) > s.f3_peak_abs_N)
+      s.f3_peak_abs_N = std::abs(s.f3[k].mean_torque_Nm), s.f3_peak_deg = centre_deg(s.f3[k]);
+  }
+  return s;
+}
+
 }  // namespace
 
 RotaryReport report_rotary(const RotaryResult& r, const RotarySpec& spec, const SoilBed& bed,
@@ -69,6 +91,10 @@ RotaryReport report_rotary(const RotaryResult& r, const RotarySpec& spec, const 
   const ResistanceFrame frame;  // forward +x, up +z, along the shaft +y
   rep.three_axis = three_axis_stats(t, f, frame, w);
   rep.three_axis_series = three_axis_resistance(f, frame);
+  // The shape bins are for one blade's phase: the angle is the tip's (a
+  // roller's blades have other phases, their curves overlap).
+  const std::size_t sbins = std::max<std::size_t>(8, std::min(opt.shape_bins, rep.torque.samples / 3));
+  rep.shape = resistance_shape(t, rep.three_axis_series, spec.rpm, w, sbins, r.radius, spec.depth);
   rep.power_W = shaft_power_W(spec.rpm, rep.torque.mean_Nm);
   const geometry::Box box = geometry::bounding_box(spec.blade_mm);
   rep.tilled_width_m = (box.max[1] - box.min[1]) * 1e-3;
@@ -145,6 +171,17 @@ Summary rotary_summary(const RotaryReport& rep, const RotaryResult& r, const Rot
   add_metric(sum, "torque_vs_angle", rep.torque_angle);
   add_metric(sum, "kinematics", rep.kinematics);
   add_metric(sum, "resistance", rep.three_axis);
+  const ResistanceShape& sh = rep.shape;
+  sum.add("resistance_shape_entry_angle", sh.entry_deg, "deg");
+  sum.add("resistance_shape_exit_angle", sh.exit_deg, "deg");
+  sum.add("resistance_shape_F1_peak", sh.f1_peak_N, "N");
+  sum.add("resistance_shape_F1_peak_angle", sh.f1_peak_deg, "deg");
+  sum.add("resistance_shape_F2_min", sh.f2_min_N, "N");
+  sum.add("resistance_shape_F2_min_angle", sh.f2_min_deg, "deg");
+  sum.add("resistance_shape_F2_max", sh.f2_max_N, "N");
+  sum.add("resistance_shape_F2_max_angle", sh.f2_max_deg, "deg");
+  sum.add("resistance_shape_F3_peak_abs", sh.f3_peak_abs_N, "N");
+  sum.add("resistance_shape_F3_peak_angle", sh.f3_peak_deg, "deg");
   sum.add("power", rep.power_W, "W");
   sum.add("tilled_width", rep.tilled_width_m, "m");
   sum.add("specific_energy", rep.specific_energy_J_m3, "J/m^3");

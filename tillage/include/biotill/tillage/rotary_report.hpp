@@ -34,7 +34,21 @@ struct RotaryReportOptions {
   double displacement_radii = 1.0;
   double slab_radii = 1.5;       ///< profile slab half thickness, nominal radii
   std::size_t angle_bins = 36;   ///< torque vs angle, 10 deg bins
+  std::size_t shape_bins = 72;   ///< three-axis curves, 5 deg bins
   int mixing_zones = 3;          ///< seed 003: horizontal zones over the tilled depth (Q = M)
+};
+
+/// The shape of seed 002's three-axis curves (Fig. 10: F1 peaks at 53 deg,
+/// F2 is first negative (up) to -230 N before the maximum depth, then
+/// positive to 64.9 N): per-angle means over the steady window, the tip
+/// phase theta from the forward horizontal (rotary.hpp), degrees.
+struct ResistanceShape {
+  std::vector<AngleBin> f1, f2, f3;  ///< per-bin means, N (mean_torque_Nm holds the force)
+  double entry_deg = 0, max_depth_deg = 90, exit_deg = 0;  ///< tip kinematics (shaft fixed)
+  double f1_peak_N = 0, f1_peak_deg = 0;
+  double f2_min_N = 0, f2_min_deg = 0;  ///< most upward (negative F2)
+  double f2_max_N = 0, f2_max_deg = 0;  ///< most downward
+  double f3_peak_abs_N = 0, f3_peak_deg = 0;
 };
 
 struct RotaryReport {
@@ -44,6 +58,7 @@ struct RotaryReport {
   RotorKinematics kinematics;
   ThreeAxisStats three_axis;
   ThreeAxisResistance three_axis_series;  ///< every sample
+  ResistanceShape shape;
   double power_W = 0;
   double specific_energy_J_m3 = 0;
   double tilled_width_m = 0;     ///< blade extent along the shaft x blade_count / blades_per_flange
