@@ -51,11 +51,7 @@ int run_chisel(const CalibArgs& a, const tillage::SoilPreset& preset) {
   cs.speed = a.speed;
   cs.threads = a.threads;
   // Input errors of the test before the (long) bed preparation.
-  tillage::SoilBed probe;
-  probe.preset = preset;
-  probe.size = *bs.size;
-  probe.dt = tillage::bed_time_step(preset, bs.dt_fraction);
-  tillage::plan_chisel(probe, cs);
+  tillage::plan_chisel(tillage::planned_bed(bs), cs);
   const auto cache = bed_cache(a);
   info(fmt::format("preparing the {} bed ({} scale, {:.0f} x {:.0f} x {:.0f} mm){}", a.soil, a.scale,
                    bs.size->length * 1e3, bs.size->width * 1e3, bs.size->depth * 1e3,

@@ -116,6 +116,7 @@ Runner setup_till(CLI::App& sub) {
     rs.rotation = tillage::rotation_from_name(a->rotation);
     rs.threads = a->threads;
     const std::filesystem::path cache = bed_cache_dir(a->cache, a->no_cache);
+    tillage::plan_rotary(tillage::planned_bed(bs), rs);  // input errors before the (long) bed preparation
     info(fmt::format("preparing the {} bed ({} scale){}", a->soil, a->scale,
                      cache.empty() ? "" : ", cache " + cache.string()));
     const tillage::SoilBed bed = tillage::prepare_bed(bs, cache);

@@ -81,6 +81,18 @@ TEST(TillCli, BadInputNamesTheProblem) {
   EXPECT_FALSE(fs::exists(out / "summary.json"));
 }
 
+// The sample deck is read (blade, soil, rpm, ...) and a bad override is
+// reported before any bed is prepared.
+TEST(TillCli, SampleDeckIsReadAndCheckedBeforeTheBed) {
+  const fs::path out = fresh("sample");
+  auto r = run_cli("till " + (fs::path(BIOTILL_SOURCE_DIR) / "samples/tillage/baseline.yaml").string() +
+                   " --depth 1000 --no-cache --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("beyond the bin"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("preparing"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
 TEST(TillCli, BladeMeshFileIsTilledAsItIs) {
   const fs::path dir = fresh("file");
   fs::create_directories(dir);

@@ -240,13 +240,18 @@ double bed_time_step(const SoilPreset& p, double dt_fraction) {
   return dt;
 }
 
-SoilBed prepare_bed(const BinSpec& spec, const std::filesystem::path& cache_dir) {
+SoilBed planned_bed(const BinSpec& spec) {
   validate_spec(spec);
   SoilBed bed;
   bed.preset = scaled_preset(spec);
   bed.size = bin_size(spec, bed.preset);
   bed.dt = bed_time_step(bed.preset, spec.dt_fraction);
   bed.key = bed_key(spec);
+  return bed;
+}
+
+SoilBed prepare_bed(const BinSpec& spec, const std::filesystem::path& cache_dir) {
+  SoilBed bed = planned_bed(spec);
   const std::filesystem::path file = cache_dir.empty() ? std::filesystem::path{} : cache_dir / ("bed-" + bed.key + ".bin");
   if (!file.empty() && std::filesystem::exists(file)) {
     std::string data = detail::read_cache_file(file);

@@ -74,6 +74,10 @@ std::string bed_key(const BinSpec& spec);
 /// particle, capped at 1/20 of the hysteretic-spring K_2 period, s.
 double bed_time_step(const SoilPreset& p, double dt_fraction);
 
+/// The bed of `spec` without particles (preset, size, dt, key): enough for
+/// the input checks of the virtual tests before a long preparation.
+SoilBed planned_bed(const BinSpec& spec);
+
 /// Prepares (or, with a cache_dir, loads) the bed. InputError for bad specs,
 /// NumericalError when it does not settle within settle.max_time.
 SoilBed prepare_bed(const BinSpec& spec, const std::filesystem::path& cache_dir = {});
