@@ -56,13 +56,13 @@ std::string error_of(F f) {
   return "";
 }
 
-// The run bed: 0.4 x 0.15 m, 160 mm deep, 16 mm particles (~2900).
+// The run bed: 0.5 x 0.15 m, 160 mm deep, 16 mm particles (~3600).
 const SoilBed& run_bed() {
   static const SoilBed bed = [] {
     BinSpec s;
     s.preset = "yrd-loam";
     s.scale = Scale::quick;
-    s.size = BinSize{0.4, 0.15, 0.16};
+    s.size = BinSize{0.5, 0.15, 0.16};
     return prepare_bed(s);
   }();
   return bed;
@@ -78,16 +78,20 @@ TEST(TillageRotary, KinematicsOfThePlan) {
   EXPECT_NEAR(r.shaft_height, 0.2 + 0.245 - 0.1, 1e-9);
   EXPECT_NEAR(r.speed_ratio, 0.245 * w / 0.5, 1e-9);  // lambda = R w / v = 12.3
   EXPECT_NEAR(r.bite_length, 0.5 * 60 / 240, 1e-12);  // v per revolution = 0.125 m
-  const double chord = std::sqrt(0.245 * 0.245 - 0.145 * 0.145);
-  EXPECT_NEAR(r.start_x, -chord - 0.01, 1e-9);
-  // The tip is at the entry point at t_entry: x >= 0 and z <= surface.
-  const double xt = r.start_x + 0.5 * r.t_entry + 0.245 * std::cos(w * r.t_entry);
-  const double zt = r.shaft_height - 0.245 * std::sin(w * r.t_entry);
-  EXPECT_GE(xt, 0);
-  EXPECT_LE(zt, 0.2);
-  EXPECT_LT(xt, 0.01);
-  EXPECT_NEAR(r.t_steady, r.t_entry + 0.5 * 0.25, 1e-12);
-  EXPECT_NEAR(r.t_end, r.t_steady + 0.25, 1e-12);
+  // The first deepest tip point (t = pi / (2 w)) lies 10 mm inside the front wall.
+  EXPECT_NEAR(r.start_x + 0.5 * M_PI / (2 * w), 0.01, 1e-12);
+  // The blade touches the soil no later than its tip reaches the surface
+  // (theta = asin((R - h) / R)), and not before it has turned down to it.
+  const double tip_in = std::asin(0.145 / 0.245) / w;
+  EXPECT_LE(r.t_entry, tip_in + 1e-3);
+  EXPECT_GT(r.t_entry, 0.5 * tip_in);
+  // Window: from the tip leaving the soil after the first (wedge) bite,
+  // theta = pi - asin((R - h) / R), for one revolution.
+  const double T = 0.25, dts = T / 3600;
+  EXPECT_NEAR(r.t_steady, (M_PI - std::asin(0.145 / 0.245)) / w, 2 * dts);
+  EXPECT_NEAR(r.t_end, r.t_steady + T, 1e-12);
+  // Cut stretch of the window: the tip below the surface inside the bin.
+  EXPECT_GT(r.cut_x_hi - r.cut_x_lo, 0.5 * T);
   EXPECT_TRUE(r.warnings.empty());
   // dt capped so the tip moves <= 0.1 r_min per step
   EXPECT_NEAR(r.dt, std::min(1e-4, 0.1 * 0.0076 / (0.245 * w + 0.5)), 1e-15);
@@ -97,9 +101,7 @@ TEST(TillageRotary, KinematicsOfThePlan) {
     return plan_rotary(bed, s);
   }();
   EXPECT_NEAR(rev.omega, -w, 1e-12);
-  // Reverse (up-cut): the tip comes round the bottom and enters at the front wall.
-  EXPECT_GE(rev.start_x + 0.5 * rev.t_entry + 0.245 * std::cos(rev.omega * rev.t_entry), 0);
-  EXPECT_LE(rev.shaft_height - 0.245 * std::sin(rev.omega * rev.t_entry), 0.2);
+  // Reverse (up-cut): the tip comes round the bottom and enters later.
   EXPECT_GT(rev.t_entry, r.t_entry);
 }
 
@@ -117,7 +119,7 @@ TEST(TillageRotary, BadInputsSayWhatIsWrong) {
   EXPECT_NE(error_of([&] { plan_rotary(bed, spec(0.2, 240)); }).find("beyond the bin"), std::string::npos);
   EXPECT_NE(error_of([&] { plan_rotary(bed, spec(0.0, 240)); }).find("depth"), std::string::npos);
   EXPECT_NE(error_of([&] { plan_rotary(bed, spec(0.1, -5)); }).find("rpm"), std::string::npos);
-  // 160 rpm: bite 0.1875 m, the window needs ~0.9 m of bin
+  // 160 rpm: bite 0.1875 m, the window needs ~0.45 m of bin
   const SoilBed short_bed = empty_bed(0.3, 0.15, 0.16);
   EXPECT_NE(error_of([&] { plan_rotary(short_bed, spec(0.1, 160)); }).find("too short"), std::string::npos);
   const SoilBed narrow = empty_bed(0.6, 0.08, 0.16);
@@ -168,7 +170,7 @@ TEST(TillageRotary, It245InQuickYrdLoam) {
   EXPECT_NEAR(r.mean_drive_torque, -mean_torque_y(r), 1e-9 * std::abs(r.mean_drive_torque));
   EXPECT_NEAR(r.mean_power, r.mean_drive_torque * r.omega, 1e-9 * r.mean_power);
   EXPECT_GT(r.series.size(), 100u);
-  // No contact before the tip enters the soil.
+  // No contact before the blade enters the soil.
   for (const auto& q : r.series)
     if (q.t < r.t_entry) EXPECT_EQ(q.drive_torque, 0.0) << q.t;
   // Forward (down-cut) rotation: the soil pushes the blade forward and up.
@@ -267,7 +269,7 @@ TEST(TillageRotary, RollerOfTwoBladesAgainstOneBlade) {
   BinSpec bs;
   bs.preset = "yrd-loam";
   bs.scale = Scale::quick;
-  bs.size = BinSize{0.4, 0.3, 0.16};
+  bs.size = BinSize{0.4, 0.3, 0.12};
   const SoilBed bed = prepare_bed(bs);
   RotarySpec one = spec(0.06, 240);
   RotarySpec two = one;

@@ -23,6 +23,21 @@ namespace biotill::tillage {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
+// The blade frame turned about the shaft so that its tip (the vertex of
+// largest radius) points forward (+x) at shaft height: phase 0 of the
+// kinematics. Tip polar angle psi from -z towards +x; rotating by a about +y
+// (x' = x cos a + z sin a, z' = -x sin a + z cos a) adds a to the phase, and
+// the tip's phase is pi/2 - psi. Returns (cos a, sin a).
+std::pair<double, double> tip_forward_rotation(const geometry::TriMesh& blade_mm) {
+  double best = -1, psi = 0;
+  for (const auto& p : blade_mm.vertices) {
+    const double rho = p[0] * p[0] + p[2] * p[2];
+    if (rho > best) best = rho, psi = std::atan2(p[0], -p[2]);
+  }
+  const double a = psi - 0.5 * kPi;
+  return {std::cos(a), std::sin(a)};
+}
+
 std::string mm(double m) {
   std::ostringstream o;
   o.precision(4);
@@ -98,29 +113,57 @@ RotaryResult plan_rotary(const SoilBed& bed, const RotarySpec& s) {
   if (r.speed_ratio <= 1)
     r.warnings.push_back("speed ratio lambda = R w / v = " + std::to_string(r.speed_ratio) +
                          " <= 1: the tip never moves backward, the blade pushes the soil like a wheel");
-  // Start where the blade circle meets the surface a margin before the front
-  // wall (x = 0): x0 = -(chord + margin), chord = sqrt(R^2 - (R - h)^2) the
-  // half-chord at the surface, so no part of the blade is in the soil at t = 0.
+  // Start so that the tip's first deepest point (straight below the shaft,
+  // at t_d0 = pi/(2w) forward or 3 pi/(2w) reverse) lies `entry_margin`
+  // inside the front wall (x = 0): x0 = margin - v t_d0. At t = 0 the blade
+  // points forward at shaft height, above the surface (R > h). The first bite
+  // then cuts a wedge from the wall to its trochoid and the next bite is the
+  // first whole one (its slice lies between two trochoids in the soil): the
+  // first revolution is skipped, none is wasted outside the bin.
   const double chord = std::sqrt(R * R - (R - s.depth) * (R - s.depth));
-  r.start_x = -chord - s.entry_margin;
-  // First soil contact of the tip (x = x0 + v t + R cos wt, z = z_s - R sin wt
-  // in x >= 0, z <= surface), scanned at T/3600 up to the time the shaft
-  // itself reaches the wall plus one revolution.
-  const double tmax = (chord + s.entry_margin + R) / s.speed + T;
+  const double t_d0 = (s.rotation == Rotation::forward ? 0.5 : 1.5) * kPi / w;
+  r.start_x = s.entry_margin - s.speed * t_d0;
+  // First soil contact of the blade: the first time any vertex (turned by
+  // the shaft angle w t, x = x0 + v t + x' cos wt + z' sin wt, z = z_s - x'
+  // sin wt + z' cos wt) is in x >= 0, z <= surface; scanned at T/720 up to
+  // the time the shaft itself reaches the wall plus two revolutions.
+  const double tmax = (R - r.start_x) / s.speed + 2 * T;
+  const auto [ca, sa] = tip_forward_rotation(s.blade_mm);
+  std::vector<std::pair<double, double>> xz;
+  xz.reserve(s.blade_mm.vertices.size());
+  for (const auto& p : s.blade_mm.vertices)
+    xz.push_back({(p[0] * ca + p[2] * sa) * 1e-3, (-p[0] * sa + p[2] * ca) * 1e-3});
   r.t_entry = -1;
-  for (double t = 0; t <= tmax; t += T / 3600) {
-    const double xt = r.start_x + s.speed * t + R * std::cos(r.omega * t);
-    const double zt = r.shaft_height - R * std::sin(r.omega * t);
-    if (xt >= 0 && zt <= surface) {
-      r.t_entry = t;
+  for (double t = 0; t <= tmax && r.t_entry < 0; t += T / 720) {
+    const double c = std::cos(r.omega * t), sn = std::sin(r.omega * t), xs = r.start_x + s.speed * t;
+    for (const auto& [x, z] : xz)
+      if (xs + x * c + z * sn >= 0 && r.shaft_height - x * sn + z * c <= surface) {
+        r.t_entry = t;
+        break;
+      }
+  }
+  if (r.t_entry < 0) throw NumericalError("rotary test: the blade never enters the soil (internal)");
+  // Steady window. A bite's fresh slice lies between the previous trochoid
+  // and its own; where the previous trochoid does not reach the bottom inside
+  // the bin the bite is partial. The first steady bite follows the first
+  // revolution whose deepest point (shaft x, tip straight down) lies inside
+  // the bin (with the start above: the first revolution); the
+  // window starts when the tip leaves the soil after that deepest point (the
+  // tip is out of the soil at both window edges) and holds
+  // steady_revolutions whole bites.
+  const double dts = T / 3600;
+  auto tip_z = [&](double t) { return r.shaft_height - R * std::sin(r.omega * t); };
+  double t_deep = -1;
+  r.t_steady = -1;
+  for (double t = dts; t <= tmax + 4 * T + b.length / s.speed; t += dts) {
+    const double z0 = tip_z(t - dts), z1 = tip_z(t), z2 = tip_z(t + dts);
+    if (t_deep < 0 && z1 <= z0 && z1 < z2 && r.start_x + s.speed * t >= -1e-12) t_deep = t;
+    if (t_deep >= 0 && z1 <= surface && z2 > surface) {
+      r.t_steady = t + dts;
       break;
     }
   }
-  if (r.t_entry < 0) throw NumericalError("rotary test: the blade tip never enters the soil (internal)");
-  // The first bite is partial (it starts at the wall): skip it. The window
-  // starts half a revolution after the first contact, when the tip is out of
-  // the soil, and holds the next steady_revolutions whole bites.
-  r.t_steady = r.t_entry + 0.5 * T;
+  if (r.t_steady < 0) throw NumericalError("rotary test: no steady bite found (internal)");
   r.t_end = r.t_steady + s.steady_revolutions * T;
   // The cut front (shaft + half-chord) must stay a diameter inside the back wall.
   const double front_end = r.start_x + s.speed * r.t_end + chord;
@@ -221,17 +264,8 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   const auto wall0 = std::chrono::steady_clock::now();
 
   auto sim = bed_simulation(bed, r.dt, s.threads);
-  // Blade mesh in m, turned about the shaft so that its tip (the vertex of
-  // largest radius) points forward (+x) at shaft height at t = 0: phase 0 of
-  // the kinematics. Tip polar angle psi from -z towards +x (blade frame);
-  // rotating by a about +y (x' = x cos a + z sin a, z' = -x sin a + z cos a)
-  // adds a to the phase, and the tip's phase is pi/2 - psi.
-  double best = -1, psi = 0;
-  for (const auto& p : s.blade_mm.vertices) {
-    const double rho = p[0] * p[0] + p[2] * p[2];
-    if (rho > best) best = rho, psi = std::atan2(p[0], -p[2]);
-  }
-  const double a = psi - 0.5 * kPi, ca = std::cos(a), sa = std::sin(a);
+  // Blade mesh in m, tip forward at shaft height at t = 0 (phase 0).
+  const auto [ca, sa] = tip_forward_rotation(s.blade_mm);
   std::vector<dem::Vec3> v;
   v.reserve(s.blade_mm.vertices.size());
   const double yc = 0.5 * (box.min[1] + box.max[1]) * 1e-3;

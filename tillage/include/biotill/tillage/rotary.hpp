@@ -32,7 +32,7 @@ struct RotarySpec {
   double depth = 0.1;             ///< tillage depth h below the surface, m
   Rotation rotation = Rotation::forward;
   int steady_revolutions = 1;     ///< revolutions averaged after the skipped first one
-  double entry_margin = 0.01;     ///< m between the blade circle at the surface and the front wall at t = 0
+  double entry_margin = 0.01;     ///< m: the tip's first deepest point lies this far inside the front wall
   long sample_every = 10;         ///< steps between samples
   double dt = 0;                  ///< s; 0 = bed dt, capped so the tip moves <= 0.1 r_min per step
   int threads = 1;
@@ -108,7 +108,7 @@ struct RotaryResult {
   double speed_ratio = 0;       ///< lambda = R |w| / v
   double bite_length = 0;       ///< m, advance per revolution of one blade v 2 pi / |w|
   double t_entry = 0;           ///< s, first soil contact of the tip (kinematics)
-  double t_steady = 0;          ///< s, window start: half a revolution after entry (the first, partial bite is skipped)
+  double t_steady = 0;          ///< s, window start: the tip leaving the soil after the first bite (a wedge from the wall), skipped
   double t_end = 0;             ///< s
   /// x range (m) of the soil the tip cuts in the steady window: where its
   /// path is below the surface inside the bin (kinematics).
