@@ -27,7 +27,7 @@ find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 # Layers, lowest first. A folder may only link to folders listed before it.
-set(BIOTILL_LAYERS common plot imaging curvefit doe geometry dem blades tillage)
+set(BIOTILL_LAYERS common plot imaging curvefit doe geometry dem blades tillage studies)
 # Developers may build a subset (e.g. -DBIOTILL_ONLY_LAYERS="common;imaging").
 if(BIOTILL_ONLY_LAYERS)
   set(BIOTILL_LAYERS ${BIOTILL_ONLY_LAYERS})

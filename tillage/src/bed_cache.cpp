@@ -51,7 +51,7 @@ std::uint64_t fnv1a(const std::string& s) {
 }
 
 std::string bed_key_text(const BinSpec& spec) {
-  const SoilPreset p = soil_preset(spec.preset, spec.scale);
+  const SoilPreset p = spec.values ? *spec.values : soil_preset(spec.preset, spec.scale);
   std::ostringstream o;
   o.precision(17);
   o << kEngineVersion << '\n' << p.name << ' ' << scale_name(spec.scale) << '\n';

@@ -24,7 +24,7 @@ void check(bool ok, const std::string& key, double v, const std::string& what) {
 }
 
 SoilPreset scaled_preset(const BinSpec& s) {
-  SoilPreset p = soil_preset(s.preset, s.scale);
+  SoilPreset p = s.values ? *s.values : soil_preset(s.preset, s.scale);
   check(s.radius_scale > 0 && std::isfinite(s.radius_scale), "radius_scale", s.radius_scale, "must be > 0");
   p.nominal_radius *= s.radius_scale;
   for (auto& inc : p.inclusions) inc.nominal_radius *= s.radius_scale;

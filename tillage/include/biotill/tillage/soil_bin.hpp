@@ -33,6 +33,9 @@ struct SettleCriteria {
 struct BinSpec {
   std::string preset = "yrd-loam";
   Scale scale = Scale::quick;
+  /// The preset's values to use instead of soil_preset(preset, scale), e.g.
+  /// a calibration study's trial parameters (studies/); part of the bed key.
+  std::optional<SoilPreset> values;
   std::optional<BinSize> size;      ///< overrides the preset's bin
   double radius_scale = 1.0;        ///< extra factor on the preset's nominal radius (tiny test beds)
   std::uint64_t seed = 1;

@@ -1,0 +1,134 @@
+// biotill calibrate: calibrates a virtual test's parameters to a target value
+// of one of its responses (seed 000 §5: Plackett–Burman screening -> steepest
+// ascent -> central composite design -> response surface -> target ->
+// validation), with every run a cached parallel job (docs/studies.md).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "biotill/common/error.hpp"
+#include "biotill/studies/calibration.hpp"
+#include "biotill/studies/report.hpp"
+#include "biotill/studies/virtual_test.hpp"
+#include "commands.hpp"
+#include "soil_bin_args.hpp"
+
+namespace biotill::cli {
+
+namespace {
+
+struct CalibrateArgs {
+  std::string test = "chisel", target, params, soil = "yrd-loam", scale = "quick", bin, cache, bed_cache, out;
+  double depth_mm = 220, speed = 0.94, noise = 3.0;
+  int workers = 1, max_factors = 5, centre = 5, ascent_steps = 10;
+  double ascent_step = 0.5, alpha = 0.05;
+  std::uint64_t seed = 1;
+  bool no_cache = false;
+};
+
+std::string duration(double s) {
+  if (s < 0) return "?";
+  if (s < 120) return fmt::format("{:.0f} s", s);
+  if (s < 7200) return fmt::format("{:.1f} min", s / 60);
+  return fmt::format("{:.1f} h", s / 3600);
+}
+
+int run(const CalibrateArgs& a) {
+  studies::VirtualTest test;
+  if (a.test == "chisel") {
+    studies::ChiselTestOptions o;
+    o.soil = a.soil;
+    o.scale = a.scale;
+    if (!a.bin.empty()) o.bin = parse_bin_mm(a.bin);
+    o.depth = a.depth_mm * 1e-3;
+    o.speed = a.speed;
+    o.seed = a.seed;
+    o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
+    test = studies::chisel_test(o);
+  } else if (a.test == "analytic") {
+    test = studies::analytic_test(a.noise, a.seed);
+  } else {
+    test = studies::make_virtual_test(a.test);  // throws the unknown-test message
+  }
+  const studies::Target target = studies::parse_target(a.target, test);
+  if (a.params.empty()) throw InputError("--params: missing (a YAML file of parameters, e.g. samples/studies/chisel_params.yaml)");
+  const studies::StudyParams study = studies::read_params_file(a.params, test);
+  if (a.out.empty()) throw InputError("--out: missing (the output folder)");
+
+  studies::RunnerOptions ro;
+  ro.workers = a.workers;
+  ro.cache_dir = a.no_cache ? std::filesystem::path{}
+                            : !a.cache.empty() ? std::filesystem::path(a.cache)
+                                               : std::filesystem::path(a.out) / "jobs";
+  ro.progress = [](const studies::Progress& p) {
+    // Quiet for instant jobs: every job when they are slow, else every 10th.
+    if (p.done != p.total && p.elapsed_s < 2 && p.done % 10 != 0) return;
+    info(fmt::format("  {}/{} jobs ({} computed, {} cached), {:.2g} jobs/s, ETA {} [{}]", p.done, p.total,
+                     p.computed, p.cached, p.rate_per_s, duration(p.eta_s), p.last));
+  };
+  studies::JobRunner runner = studies::make_runner(test, ro);
+  studies::CalibrationOptions co;
+  co.alpha = a.alpha;
+  co.max_factors = a.max_factors;
+  co.ascent_step = a.ascent_step;
+  co.ascent_max_steps = a.ascent_steps;
+  co.ccd_centre = a.centre;
+  co.seed = a.seed;
+  co.log = [](const std::string& m) { info(m); };
+  info(fmt::format("calibrating {} to {} = {:g} ({} parameters, {} worker(s), cache {})", test.description,
+                   target.response, target.value, study.parameters.size(), a.workers,
+                   ro.cache_dir.empty() ? "off" : ro.cache_dir.string()));
+  const studies::CalibrationResult r = studies::calibrate(test, study, target, runner, co);
+  for (const auto& w : r.warnings) warn(w);
+  studies::write_calibration(a.out, r, test);
+  std::cout << fmt::format("calibrated {} to {} = {:g}: validation {:.6g} ({:+.2f} %), {} jobs computed, {} cached, "
+                           "{:.1f} s; {}\n",
+                           r.test, target.response, target.value, r.validation.value, r.validation.rel_error_percent,
+                           r.jobs.computed, r.jobs.cached, r.wall_seconds, a.out);
+  return 0;
+}
+
+Runner setup(CLI::App& sub) {
+  auto a = std::make_shared<CalibrateArgs>();
+  sub.add_option("--test", a->test, "Virtual test: chisel (draft in a soil bin) or analytic (known function, for checks)")
+      ->capture_default_str();
+  sub.add_option("--target", a->target, "RESPONSE=VALUE to hit, e.g. draft_N=712 (unit in the response name)");
+  sub.add_option("--params", a->params, "YAML file of the parameters and their screening levels (docs/studies.md)");
+  sub.add_option("--soil", a->soil, "chisel: soil preset (yrd-loam, tobacco-clay, sandy-loam-stones, xinjiang-sand)")
+      ->capture_default_str();
+  sub.add_option("--scale", a->scale, "chisel: quick (16 mm particles) or paper")->capture_default_str();
+  sub.add_option("--bin", a->bin, "chisel: bin LENGTHxWIDTHxDEPTH in mm (default: quick 1000x300x250)");
+  sub.add_option("--depth", a->depth_mm, "chisel: working depth, mm")->capture_default_str();
+  sub.add_option("--speed", a->speed, "chisel: travel speed, m/s")->capture_default_str();
+  sub.add_option("--noise", a->noise, "analytic: noise sd, N")->capture_default_str();
+  sub.add_option("--seed", a->seed, "Seed of replicate 0 (bed insertion / noise) and of the optimiser")
+      ->capture_default_str();
+  sub.add_option("--workers", a->workers, "Parallel jobs (each single-threaded); results do not depend on it")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--cache", a->cache, "Folder of cached job results (default OUT/jobs)");
+  sub.add_option("--bed-cache", a->bed_cache, "chisel: folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
+  sub.add_flag("--no-cache", a->no_cache, "Neither read nor write job results or beds");
+  sub.add_option("--alpha", a->alpha, "Significance level of the screening t test")->capture_default_str();
+  sub.add_option("--max-factors", a->max_factors, "Most significant factors carried into ascent and CCD")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--ascent-step", a->ascent_step, "Reference factor's step, coded units (screening half-ranges)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--ascent-steps", a->ascent_steps, "Most ascent steps")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--centre", a->centre, "CCD centre replicates (seed 000: 5)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub.add_option("--out", a->out, "Output folder: report.md, CSVs, PNGs, calibrated.yaml, summary.json");
+  return [a]() { return run(*a); };
+}
+
+}  // namespace
+
+BIOTILL_REGISTER_COMMAND("calibrate",
+                         "Calibrate a virtual test to a target (Plackett–Burman, steepest ascent, CCD, response "
+                         "surface, validation; cached parallel jobs)",
+                         57, setup);
+
+}  // namespace biotill::cli

@@ -1,0 +1,13 @@
+# Studies on top of the virtual tests: parallel cached jobs and the
+# calibration pipeline of seed 000 §5 (screening -> steepest ascent -> CCD ->
+# response surface -> target -> validation), with reports.
+find_package(Threads REQUIRED)
+biotill_add_library(studies
+  SOURCES
+    src/jobs.cpp
+    src/soil_parameters.cpp
+    src/virtual_tests.cpp
+    src/params_file.cpp
+    src/calibration.cpp
+    src/report.cpp
+  DEPS biotill_tillage biotill_doe biotill_plot biotill_common yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)

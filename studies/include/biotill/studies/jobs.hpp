@@ -1,0 +1,79 @@
+#pragma once
+// Independent simulation jobs run in parallel and cached on disk (docs/studies.md
+// "Jobs and caching"). A job is a name (a label) and a parameter map; its
+// result is a response map. The cache key is a content hash of the study's
+// fingerprint (the virtual test and everything that defines it) and the
+// parameter values, so a re-run or an interrupted study computes only the
+// jobs whose result files are missing. Results do not depend on the number of
+// workers: every job is computed alone (single-threaded) from its own inputs.
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace biotill::studies {
+
+using ParamMap = std::map<std::string, double>;     ///< parameter name -> value (actual units)
+using ResponseMap = std::map<std::string, double>;  ///< response name -> value (unit in the name)
+
+struct Job {
+  std::string name;  ///< label for progress and reports ("pb-03"); not part of the key
+  ParamMap params;
+};
+
+struct Progress {
+  std::size_t done = 0, total = 0;       ///< jobs of this batch finished (computed or cached) / in it
+  std::size_t computed = 0, cached = 0;  ///< of `done`
+  double elapsed_s = 0;                  ///< wall time since the batch started
+  double rate_per_s = 0;                 ///< computed jobs per second of wall time (0 before the first)
+  double eta_s = -1;                     ///< estimated wall time left, s (-1: unknown yet)
+  std::string last;                      ///< name of the job that just finished
+};
+
+struct RunnerOptions {
+  int workers = 1;                      ///< worker threads (>= 1)
+  std::filesystem::path cache_dir;      ///< empty: no disk cache
+  std::function<void(const Progress&)> progress;  ///< called after each job (from worker threads, serialised)
+};
+
+struct RunnerStats {
+  std::size_t computed = 0, cached = 0;  ///< over every run() of this runner
+  double compute_seconds = 0;            ///< summed wall time of the computed jobs
+};
+
+using JobFunction = std::function<ResponseMap(const ParamMap&)>;
+
+class JobRunner {
+ public:
+  /// `fingerprint`: everything besides the parameters that defines a result
+  /// (test name, preset, bin, engine version ...). `fn` must be thread-safe.
+  JobRunner(std::string fingerprint, JobFunction fn, RunnerOptions opt = {});
+
+  /// Runs the jobs (duplicates by key are computed once) and returns their
+  /// responses in job order. A job that throws does not stop the others; after
+  /// all have finished the error of the first failed job (in job order) is
+  /// rethrown, with the finished ones cached.
+  std::vector<ResponseMap> run(const std::vector<Job>& jobs);
+
+  /// The canonical text hashed into the key: fingerprint + "name=%.17g" lines.
+  std::string key_text(const ParamMap& params) const;
+  /// Hex FNV-1a-64 of key_text.
+  std::string key(const ParamMap& params) const;
+  /// The cache file of a job (empty path without a cache).
+  std::filesystem::path cache_file(const ParamMap& params) const;
+
+  const RunnerStats& stats() const { return stats_; }
+  const RunnerOptions& options() const { return opt_; }
+
+ private:
+  bool load(const ParamMap& params, ResponseMap& out) const;
+  void store(const Job& job, const ResponseMap& r, double seconds) const;
+  std::string fingerprint_;
+  JobFunction fn_;
+  RunnerOptions opt_;
+  RunnerStats stats_;
+};
+
+}  // namespace biotill::studies

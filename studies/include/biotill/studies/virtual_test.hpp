@@ -1,0 +1,83 @@
+#pragma once
+// A virtual test: a function from parameters (actual units) to responses,
+// with the names, units and physical bounds of what it accepts and returns.
+// Calibration studies (calibration.hpp) are generic over it. Built-in tests:
+// `chisel` (tillage/chisel.hpp in a prepared bed, seed 000 §4-5) and
+// `analytic` (a known smooth function with seeded noise, for tests).
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "biotill/studies/jobs.hpp"
+#include "biotill/tillage/presets.hpp"
+
+namespace biotill::studies {
+
+/// Reserved job key: replicate index (0, 1, ...). Replicates of one setting
+/// differ only in their random seed (a fresh bed, new noise).
+inline constexpr const char* kReplicateKey = "replicate";
+
+struct ParameterInfo {
+  std::string name, unit, description;
+  double min = -std::numeric_limits<double>::infinity();  ///< physical bounds (inclusive unless *_open)
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false, max_open = false;
+  double baseline = 0;  ///< value used when a study does not list the parameter
+  bool allowed(double v) const {
+    return (min_open ? v > min : v >= min) && (max_open ? v < max : v <= max);
+  }
+};
+
+struct ResponseInfo {
+  std::string name, unit, description;
+};
+
+struct VirtualTest {
+  std::string name;
+  std::string fingerprint;  ///< everything besides the parameters that defines a result (cache key)
+  std::string description;  ///< one line for reports
+  std::vector<ParameterInfo> parameters;
+  std::vector<ResponseInfo> responses;
+  /// Thread-safe, single-threaded. Receives the study's parameters and
+  /// kReplicateKey; parameters it is not given keep their baseline.
+  JobFunction run;
+
+  const ParameterInfo* parameter(const std::string& n) const;
+  const ResponseInfo* response(const std::string& n) const;
+  std::vector<std::string> parameter_names() const;
+  std::vector<std::string> response_names() const;
+};
+
+/// Analytic test (`analytic`): draft_N and vertical_N as known smooth
+/// functions of the seven seed-000 parameters (coded on their Table 3
+/// ranges), plus Gaussian noise of sd `noise_N` seeded by the parameter
+/// values, the replicate and `seed`. See docs/studies.md for the function.
+VirtualTest analytic_test(double noise_N = 3.0, std::uint64_t seed = 1);
+/// The noise-free analytic draft, N (what a calibration should hit).
+double analytic_draft_truth(const ParamMap& params);
+
+struct ChiselTestOptions {
+  std::string soil = "yrd-loam";
+  std::string scale = "quick";
+  std::optional<tillage::BinSize> bin;  ///< m; empty = tillage::chisel_bin(preset)
+  double depth = 0.22;         ///< m
+  double speed = 0.94;         ///< m/s
+  double entry = 0, steady = 0;  ///< m of travel (0 = chisel defaults)
+  std::uint64_t seed = 1;      ///< bed seed of replicate 0 (replicate r uses seed + r)
+  std::filesystem::path bed_cache;  ///< prepared beds (empty: memory only)
+};
+
+/// Chisel draft test (`chisel`): the preset's DEM values as parameters
+/// (soil_parameters.hpp), bed re-prepared (and cached by bed key) when a bed
+/// parameter changes. Responses draft_N, draft_sd_N, vertical_N, lateral_N,
+/// draft_trend_N_m, bulk_density_kg_m3, particles.
+VirtualTest chisel_test(const ChiselTestOptions& opt);
+
+/// By name: "analytic" or "chisel"; InputError naming the valid tests.
+VirtualTest make_virtual_test(const std::string& name, const ChiselTestOptions& chisel = {});
+std::vector<std::string> virtual_test_names();
+
+}  // namespace biotill::studies

@@ -1,0 +1,152 @@
+// Job runner: a shared queue served by worker threads, results by job index
+// (so the order of completion never matters), one JSON file per result named
+// by the content hash, written atomically (temp + rename).
+#include "biotill/studies/jobs.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "biotill/common/atomic_write.hpp"
+#include "biotill/common/error.hpp"
+#include "biotill/tillage/soil_bin.hpp"
+
+namespace biotill::studies {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+JobRunner::JobRunner(std::string fingerprint, JobFunction fn, RunnerOptions opt)
+    : fingerprint_(std::move(fingerprint)), fn_(std::move(fn)), opt_(std::move(opt)) {
+  if (opt_.workers < 1) throw InputError(fmt::format("workers = {}: must be >= 1", opt_.workers));
+  if (!fn_) throw std::logic_error("JobRunner without a job function");
+}
+
+std::string JobRunner::key_text(const ParamMap& params) const {
+  std::string s = "biotill-job v1\n" + fingerprint_ + "\n";
+  for (const auto& [k, v] : params) s += fmt::format("{}={:.17g}\n", k, v);
+  return s;
+}
+
+std::string JobRunner::key(const ParamMap& params) const {
+  return fmt::format("{:016x}", tillage::detail::fnv1a(key_text(params)));
+}
+
+fs::path JobRunner::cache_file(const ParamMap& params) const {
+  return opt_.cache_dir.empty() ? fs::path{} : opt_.cache_dir / ("job-" + key(params) + ".json");
+}
+
+bool JobRunner::load(const ParamMap& params, ResponseMap& out) const {
+  const fs::path f = cache_file(params);
+  if (f.empty() || !fs::exists(f)) return false;
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  // A corrupt, foreign or colliding file is ignored and recomputed.
+  const auto j = nlohmann::json::parse(ss.str(), nullptr, false);
+  if (j.is_discarded() || !j.is_object() || j.value("key_text", std::string{}) != key_text(params) ||
+      !j.contains("responses") || !j["responses"].is_object())
+    return false;
+  out.clear();
+  for (const auto& [k, v] : j["responses"].items()) {
+    if (!v.is_number()) return false;
+    out[k] = v.get<double>();
+  }
+  return true;
+}
+
+void JobRunner::store(const Job& job, const ResponseMap& r, double seconds) const {
+  const fs::path f = cache_file(job.params);
+  if (f.empty()) return;
+  nlohmann::json j;
+  j["key_text"] = key_text(job.params);
+  j["name"] = job.name;
+  j["params"] = job.params;
+  nlohmann::json resp = nlohmann::json::object();
+  for (const auto& [k, v] : r) {
+    if (!std::isfinite(v)) throw NumericalError(fmt::format("job {}: response {} is not finite", job.name, k));
+    resp[k] = v;
+  }
+  j["responses"] = resp;
+  j["seconds"] = seconds;
+  write_file_atomic(f, j.dump(1) + "\n");
+}
+
+std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
+  // Unique keys: the first job with a key computes it, the others copy.
+  std::vector<std::size_t> owner(jobs.size());
+  std::map<std::string, std::size_t> first;
+  std::vector<std::size_t> unique;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const auto [it, fresh] = first.emplace(key_text(jobs[i].params), i);
+    owner[i] = it->second;
+    if (fresh) unique.push_back(i);
+  }
+  std::vector<ResponseMap> result(jobs.size());
+  std::vector<std::exception_ptr> error(jobs.size());
+  Progress pr;
+  pr.total = unique.size();
+  const auto t0 = Clock::now();
+  std::mutex mu;
+  std::atomic<std::size_t> next{0};
+  auto report = [&](const Job& job, bool cached, double seconds) {
+    std::lock_guard<std::mutex> lock(mu);
+    ++pr.done;
+    (cached ? pr.cached : pr.computed) += 1;
+    if (cached) ++stats_.cached;
+    else ++stats_.computed, stats_.compute_seconds += seconds;
+    pr.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    pr.rate_per_s = pr.computed > 0 && pr.elapsed_s > 0 ? pr.computed / pr.elapsed_s : 0;
+    pr.eta_s = pr.rate_per_s > 0 ? (pr.total - pr.done) / pr.rate_per_s : (pr.done == pr.total ? 0 : -1);
+    pr.last = job.name;
+    if (opt_.progress) opt_.progress(pr);
+  };
+  auto worker = [&]() {
+    for (;;) {
+      const std::size_t u = next.fetch_add(1);
+      if (u >= unique.size()) return;
+      const std::size_t i = unique[u];
+      const Job& job = jobs[i];
+      try {
+        ResponseMap r;
+        if (load(job.params, r)) {
+          result[i] = std::move(r);
+          report(job, true, 0);
+          continue;
+        }
+        const auto s0 = Clock::now();
+        r = fn_(job.params);
+        const double sec = std::chrono::duration<double>(Clock::now() - s0).count();
+        store(job, r, sec);
+        result[i] = std::move(r);
+        report(job, false, sec);
+      } catch (...) {
+        error[i] = std::current_exception();
+        report(job, false, 0);
+      }
+    }
+  };
+  const int n = std::max(1, std::min<int>(opt_.workers, static_cast<int>(unique.size())));
+  if (n == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int w = 0; w < n; ++w) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (error[owner[i]]) std::rethrow_exception(error[owner[i]]);
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (owner[i] != i) result[i] = result[owner[i]];
+  return result;
+}
+
+}  // namespace biotill::studies

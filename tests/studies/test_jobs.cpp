@@ -1,0 +1,118 @@
+// Job runner: disk cache and resume (a second run computes nothing; a
+// deleted result is recomputed alone), identical results on 1 and 2 workers,
+// duplicates computed once, the first failure rethrown after the others ran.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+
+#include "biotill/common/error.hpp"
+#include "biotill/studies/jobs.hpp"
+#include "biotill/studies/virtual_test.hpp"
+
+using namespace biotill;
+using namespace biotill::studies;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("biotill_studies_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::vector<Job> grid_jobs(int n) {
+  std::vector<Job> jobs;
+  for (int i = 0; i < n; ++i)
+    jobs.push_back({"j" + std::to_string(i), {{"a", 0.1 * i}, {"b", 1.0 / (i + 1)}, {kReplicateKey, 0}}});
+  return jobs;
+}
+}  // namespace
+
+TEST(StudiesJobs, CacheResumesAndRecomputesOnlyMissing) {
+  const fs::path dir = fresh_dir("cache");
+  std::atomic<int> calls{0};
+  JobFunction fn = [&](const ParamMap& p) {
+    ++calls;
+    return ResponseMap{{"y_N", p.at("a") * 3 + p.at("b")}};
+  };
+  RunnerOptions o;
+  o.cache_dir = dir;
+  o.workers = 2;
+  const auto jobs = grid_jobs(6);
+  std::vector<ResponseMap> first;
+  {
+    JobRunner r("fp", fn, o);
+    first = r.run(jobs);
+    EXPECT_EQ(r.stats().computed, 6u);
+    EXPECT_EQ(r.stats().cached, 0u);
+  }
+  EXPECT_EQ(calls.load(), 6);
+  JobRunner again("fp", fn, o);
+  const auto second = again.run(jobs);
+  EXPECT_EQ(calls.load(), 6);  // nothing computed
+  EXPECT_EQ(again.stats().cached, 6u);
+  EXPECT_EQ(first, second);
+  fs::remove(again.cache_file(jobs[3].params));
+  const auto third = again.run(jobs);
+  EXPECT_EQ(calls.load(), 7);  // only the deleted one
+  EXPECT_EQ(third, first);
+  // Another fingerprint is another study: nothing shared.
+  JobRunner other("fp2", fn, o);
+  other.run(jobs);
+  EXPECT_EQ(calls.load(), 13);
+  // A corrupt file is recomputed, not trusted.
+  { std::ofstream(again.cache_file(jobs[0].params)) << "{not json"; }
+  EXPECT_EQ(again.run(jobs), first);
+  EXPECT_EQ(calls.load(), 14);
+  fs::remove_all(dir);
+}
+
+TEST(StudiesJobs, SameResultsOnOneAndTwoWorkersAndProgress) {
+  const VirtualTest t = analytic_test(3.0, 7);
+  std::vector<Job> jobs;
+  for (int i = 0; i < 20; ++i)
+    jobs.push_back({"a" + std::to_string(i),
+                    {{"soil_steel_friction", 0.3 + 0.015 * i}, {"yield_strength", 30000 + 1000 * i}, {kReplicateKey, i % 3}}});
+  RunnerOptions o1, o2;
+  o2.workers = 2;
+  std::vector<Progress> seen;
+  o2.progress = [&](const Progress& p) { seen.push_back(p); };
+  JobRunner r1(t.fingerprint, t.run, o1), r2(t.fingerprint, t.run, o2);
+  const auto a = r1.run(jobs), b = r2.run(jobs);
+  EXPECT_EQ(a, b);  // bitwise
+  ASSERT_EQ(seen.size(), 20u);
+  EXPECT_EQ(seen.back().done, 20u);
+  EXPECT_EQ(seen.back().total, 20u);
+  EXPECT_EQ(seen.back().computed, 20u);
+  EXPECT_DOUBLE_EQ(seen.back().eta_s, 0.0);
+  // Replicates differ (fresh noise), repeated settings do not.
+  EXPECT_NE(a[0].at("draft_N"), r1.run({{"x", {{"soil_steel_friction", 0.3}, {"yield_strength", 30000}, {kReplicateKey, 1}}}})[0].at("draft_N"));
+}
+
+TEST(StudiesJobs, DuplicatesOnceAndFailuresAfterTheRest) {
+  const fs::path dir = fresh_dir("fail");
+  std::atomic<int> calls{0};
+  JobFunction fn = [&](const ParamMap& p) {
+    ++calls;
+    if (p.at("a") == 0.2) throw InputError("bad a");
+    return ResponseMap{{"y", p.at("a")}};
+  };
+  RunnerOptions o;
+  o.cache_dir = dir;
+  o.workers = 2;
+  JobRunner r("fp", fn, o);
+  auto jobs = grid_jobs(5);
+  jobs.push_back(jobs[1]);  // duplicate
+  EXPECT_THROW(r.run(jobs), InputError);
+  EXPECT_EQ(calls.load(), 5);
+  // The four good results were cached: only the failing one is tried again.
+  EXPECT_THROW(r.run(jobs), InputError);
+  EXPECT_EQ(calls.load(), 6);
+  jobs.erase(jobs.begin() + 2);
+  const auto res = r.run(jobs);
+  EXPECT_EQ(calls.load(), 6);
+  EXPECT_DOUBLE_EQ(res.back().at("y"), 0.1);
+  fs::remove_all(dir);
+}
