@@ -25,7 +25,8 @@ struct CalibrateArgs {
   int workers = 1, max_factors = 5, centre = 5, ascent_steps = 10;
   double ascent_step = 0.5, alpha = 0.05;
   std::uint64_t seed = 1;
-  bool no_cache = false;
+  double entry_mm = 0, steady_mm = 0;
+  bool no_cache = false, screening_only = false;
 };
 
 std::string duration(double s) {
@@ -44,6 +45,8 @@ int run(const CalibrateArgs& a) {
     if (!a.bin.empty()) o.bin = parse_bin_mm(a.bin);
     o.depth = a.depth_mm * 1e-3;
     o.speed = a.speed;
+    o.entry = a.entry_mm * 1e-3;
+    o.steady = a.steady_mm * 1e-3;
     o.seed = a.seed;
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
     test = studies::chisel_test(o);
@@ -76,6 +79,7 @@ int run(const CalibrateArgs& a) {
   co.ascent_max_steps = a.ascent_steps;
   co.ccd_centre = a.centre;
   co.seed = a.seed;
+  co.screening_only = a.screening_only;
   co.log = [](const std::string& m) { info(m); };
   info(fmt::format("calibrating {} to {} = {:g} ({} parameters, {} worker(s), cache {})", test.description,
                    target.response, target.value, study.parameters.size(), a.workers,
@@ -83,6 +87,15 @@ int run(const CalibrateArgs& a) {
   const studies::CalibrationResult r = studies::calibrate(test, study, target, runner, co);
   for (const auto& w : r.warnings) warn(w);
   studies::write_calibration(a.out, r, test);
+  if (a.screening_only) {
+    std::string sig;
+    for (int j : r.screening.significant) sig += (sig.empty() ? "" : ", ") + study.parameters[j].name;
+    std::cout << fmt::format("screened {} parameters of {} for {}: significant {}; {} jobs computed, {} cached, "
+                             "{:.1f} s; {}\n",
+                             study.parameters.size(), r.test, target.response, sig, r.jobs.computed, r.jobs.cached,
+                             r.wall_seconds, a.out);
+    return 0;
+  }
   std::cout << fmt::format("calibrated {} to {} = {:g}: validation {:.6g} ({:+.2f} %), {} jobs computed, {} cached, "
                            "{:.1f} s; {}\n",
                            r.test, target.response, target.value, r.validation.value, r.validation.rel_error_percent,
@@ -102,6 +115,11 @@ Runner setup(CLI::App& sub) {
   sub.add_option("--bin", a->bin, "chisel: bin LENGTHxWIDTHxDEPTH in mm (default: quick 1000x300x250)");
   sub.add_option("--depth", a->depth_mm, "chisel: working depth, mm")->capture_default_str();
   sub.add_option("--speed", a->speed, "chisel: travel speed, m/s")->capture_default_str();
+  sub.add_option("--entry", a->entry_mm, "chisel: start of the steady window, mm of travel (0 = 0.25 x bin length)")
+      ->capture_default_str();
+  sub.add_option("--steady", a->steady_mm, "chisel: length of the steady window, mm (0 = 0.4 x bin length)")
+      ->capture_default_str();
+  sub.add_flag("--screening-only", a->screening_only, "Stop after the Plackett–Burman screening");
   sub.add_option("--noise", a->noise, "analytic: noise sd, N")->capture_default_str();
   sub.add_option("--seed", a->seed, "Seed of replicate 0 (bed insertion / noise) and of the optimiser")
       ->capture_default_str();

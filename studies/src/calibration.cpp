@@ -139,6 +139,14 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
   res.target = target;
   res.study = study;
   res.screening = run_screening(test, study, target, runner, opt);
+  auto finish = [&]() {
+    res.jobs.computed = runner.stats().computed - before.computed;
+    res.jobs.cached = runner.stats().cached - before.cached;
+    res.jobs.compute_seconds = runner.stats().compute_seconds - before.compute_seconds;
+    res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return res;
+  };
+  if (opt.screening_only) return finish();
   const auto& sig = res.screening.significant;
   const int ks = static_cast<int>(sig.size());
 
@@ -294,11 +302,7 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
   V.rel_error_percent = rel_error(V.value, target);
   say(opt, fmt::format("validation: {} = {:.4g} ({:+.2f} % from {:g})", target.response, V.value,
                        V.rel_error_percent, target.value));
-  res.jobs.computed = runner.stats().computed - before.computed;
-  res.jobs.cached = runner.stats().cached - before.cached;
-  res.jobs.compute_seconds = runner.stats().compute_seconds - before.compute_seconds;
-  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return res;
+  return finish();
 }
 
 }  // namespace biotill::studies

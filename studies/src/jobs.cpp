@@ -97,12 +97,12 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
   const auto t0 = Clock::now();
   std::mutex mu;
   std::atomic<std::size_t> next{0};
-  auto report = [&](const Job& job, bool cached, double seconds) {
+  enum Kind { computed, cached, failed };
+  auto report = [&](const Job& job, Kind kind, double seconds) {
     std::lock_guard<std::mutex> lock(mu);
     ++pr.done;
-    (cached ? pr.cached : pr.computed) += 1;
-    if (cached) ++stats_.cached;
-    else ++stats_.computed, stats_.compute_seconds += seconds;
+    if (kind == cached) ++pr.cached, ++stats_.cached;
+    if (kind == computed) ++pr.computed, ++stats_.computed, stats_.compute_seconds += seconds;
     pr.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
     pr.rate_per_s = pr.computed > 0 && pr.elapsed_s > 0 ? pr.computed / pr.elapsed_s : 0;
     pr.eta_s = pr.rate_per_s > 0 ? (pr.total - pr.done) / pr.rate_per_s : (pr.done == pr.total ? 0 : -1);
@@ -119,7 +119,7 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
         ResponseMap r;
         if (load(job.params, r)) {
           result[i] = std::move(r);
-          report(job, true, 0);
+          report(job, cached, 0);
           continue;
         }
         const auto s0 = Clock::now();
@@ -127,10 +127,10 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
         const double sec = std::chrono::duration<double>(Clock::now() - s0).count();
         store(job, r, sec);
         result[i] = std::move(r);
-        report(job, false, sec);
+        report(job, computed, sec);
       } catch (...) {
         error[i] = std::current_exception();
-        report(job, false, 0);
+        report(job, failed, 0);
       }
     }
   };

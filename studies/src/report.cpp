@@ -157,7 +157,9 @@ void write_calibration(const std::filesystem::path& dir, const CalibrationResult
                     "wall time {:.1f} s.\n\n",
                     r.test_description, r.study.source, r.jobs.computed, r.jobs.cached, r.jobs.compute_seconds,
                     r.wall_seconds);
-  md += fmt::format("**Result:** validation {} = {:.6g} against the target {:g}: relative error **{:+.2f} %** "
+  const bool full = !A.steps.empty();
+  if (full)
+    md += fmt::format("**Result:** validation {} = {:.6g} against the target {:g}: relative error **{:+.2f} %** "
                     "(surface prediction {:.6g}).\n\n",
                     resp, r.validation.value, r.target.value, r.validation.rel_error_percent, r.solution.predicted);
   for (const auto& w : r.warnings) md += "> warning: " + w + "\n\n";
@@ -224,6 +226,28 @@ void write_calibration(const std::filesystem::path& dir, const CalibrationResult
   doe::Screening pareto = S.screening;
   for (std::size_t j = 0; j < P.size(); ++j) pareto.effects[j].name = P[j].symbol;
   if (S.screening.se_effect > 0) doe::write_screening_pareto(pareto, stage.path("pareto.png"));
+
+  nlohmann::json j;
+  j["test"] = r.test;
+  j["test_description"] = r.test_description;
+  j["params_file"] = r.study.source;
+  j["target"] = {{"response", resp}, {"value", r.target.value}};
+  j["screening"] = doe::screening_to_json(S.screening, resp);
+  std::vector<std::string> sig;
+  for (int k : S.significant) sig.push_back(P[k].name);
+  j["significant"] = sig;
+  j["selection_rule"] = S.rule;
+  j["jobs"] = {{"computed", r.jobs.computed}, {"cached", r.jobs.cached}, {"compute_seconds", r.jobs.compute_seconds}};
+  j["wall_seconds"] = r.wall_seconds;
+  j["warnings"] = r.warnings;
+  j["units"] = {{"parameters", "see calibrated.yaml comments"}, {"relative_error_percent", "%"}, {"seconds", "s"}};
+  if (!full) {
+    md += "Screening only: the later stages were not run.\n";
+    write_file_atomic(stage.path("report.md"), md);
+    write_file_atomic(stage.path("summary.json"), j.dump(2) + "\n");
+    stage.commit("summary.json");
+    return;
+  }
 
   // Table 6: steepest ascent.
   md += fmt::format("## 4. Steepest {} (Table 6)\n\n", A.descent ? "descent" : "ascent");
@@ -329,16 +353,6 @@ void write_calibration(const std::filesystem::path& dir, const CalibrationResult
   write_file_atomic(stage.path("report.md"), md);
   write_file_atomic(stage.path("calibrated.yaml"), calibrated_yaml(r, test));
 
-  nlohmann::json j;
-  j["test"] = r.test;
-  j["test_description"] = r.test_description;
-  j["params_file"] = r.study.source;
-  j["target"] = {{"response", resp}, {"value", r.target.value}};
-  j["screening"] = doe::screening_to_json(S.screening, resp);
-  std::vector<std::string> sig;
-  for (int k : S.significant) sig.push_back(P[k].name);
-  j["significant"] = sig;
-  j["selection_rule"] = S.rule;
   nlohmann::json asc = nlohmann::json::array();
   for (const auto& st : A.steps)
     asc.push_back({{"step", st.step}, {"settings", st.settings}, {"y", st.y}, {"relative_error_percent", st.rel_error_percent}});
@@ -349,10 +363,6 @@ void write_calibration(const std::filesystem::path& dir, const CalibrationResult
                    {"radius", r.solution.radius}, {"reached", r.solution.reached}};
   j["validation"] = {{"value", r.validation.value}, {"relative_error_percent", r.validation.rel_error_percent},
                      {"responses", r.validation.responses}};
-  j["jobs"] = {{"computed", r.jobs.computed}, {"cached", r.jobs.cached}, {"compute_seconds", r.jobs.compute_seconds}};
-  j["wall_seconds"] = r.wall_seconds;
-  j["warnings"] = r.warnings;
-  j["units"] = {{"parameters", "see calibrated.yaml comments"}, {"relative_error_percent", "%"}, {"seconds", "s"}};
   write_file_atomic(stage.path("summary.json"), j.dump(2) + "\n");
   stage.commit("summary.json");
 }

@@ -7,6 +7,7 @@
 #include "biotill/studies/params_file.hpp"
 #include "biotill/studies/soil_parameters.hpp"
 #include "biotill/studies/virtual_test.hpp"
+#include "biotill/tillage/soil_bin.hpp"
 
 using namespace biotill;
 using namespace biotill::studies;
@@ -107,4 +108,37 @@ TEST(StudiesParams, SoilParametersMapOntoThePreset) {
   // Tobacco clay has no cohesion law: no cohesion parameters.
   const auto clay = soil_parameters(tillage::soil_preset("tobacco-clay", tillage::Scale::quick));
   for (const auto& s : clay) EXPECT_NE(s.info.name, "cohesion_energy_density");
+}
+
+TEST(StudiesParams, ChiselTestChecksItsSpecBeforeAnyJob) {
+  ChiselTestOptions o;
+  o.bin = tillage::BinSize{0.5, 0.2, 0.16};
+  o.depth = 0.06;
+  o.entry = 0.17;
+  o.steady = 0.15;
+  const VirtualTest t = chisel_test(o);
+  ASSERT_NE(t.parameter("yield_strength"), nullptr);
+  EXPECT_DOUBLE_EQ(t.parameter("yield_strength")->baseline, 41402);
+  EXPECT_EQ(t.parameter("yield_strength")->unit, "Pa");
+  ASSERT_NE(t.response("draft_N"), nullptr);
+  // The fingerprint (cache key) changes with anything that changes the result.
+  ChiselTestOptions deeper = o;
+  deeper.depth = 0.07;
+  EXPECT_NE(chisel_test(deeper).fingerprint, t.fingerprint);
+  ChiselTestOptions reseeded = o;
+  reseeded.seed = 2;
+  EXPECT_NE(chisel_test(reseeded).fingerprint, t.fingerprint);
+  ChiselTestOptions too_deep = o;
+  too_deep.depth = 0.2;
+  EXPECT_THROW(chisel_test(too_deep), InputError);
+}
+
+TEST(StudiesParams, TrialValuesEnterTheBedKey) {
+  tillage::BinSpec a;
+  tillage::BinSpec b = a;
+  b.values = tillage::soil_preset(a.preset, a.scale);
+  EXPECT_EQ(tillage::bed_key(a), tillage::bed_key(b));  // the same values: the same bed
+  apply_soil_parameter(*b.values, "yield_strength", 50000);
+  EXPECT_NE(tillage::bed_key(a), tillage::bed_key(b));
+  EXPECT_DOUBLE_EQ(tillage::planned_bed(b).preset.materials[0].yield_strength, 50000);
 }

@@ -42,6 +42,7 @@ struct CalibrationOptions {
   bool reduce = true;             ///< backward elimination of the quadratic model
   double alpha_out = 0.1;
   std::uint64_t seed = 1;         ///< optimiser starts
+  bool screening_only = false;    ///< stop after the Plackett–Burman stage (later stages left empty)
   std::function<void(const std::string&)> log;  ///< stage messages (CLI: stderr)
 };
 
