@@ -14,6 +14,7 @@ biotill_add_library(dem
     src/clump.cpp
     src/clump_bodies.cpp
     src/simulation.cpp
+    src/simulation_rebuild.cpp
     src/simulation_bonds.cpp
     src/simulation_mesh.cpp
     src/mesh_loads.cpp

@@ -104,10 +104,9 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
   cell_of.resize(n);
   cell_list.resize(n);
   cell_start.assign(ncell + 1, 0);
-  for (int i = 0; i < n; ++i) {
-    cell_of[i] = g.cell_of(p.x[i]);
-    ++cell_start[cell_of[i] + 1];
-  }
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int i = 0; i < n; ++i) cell_of[i] = g.cell_of(p.x[i]);
+  for (int i = 0; i < n; ++i) ++cell_start[cell_of[i] + 1];
   for (int c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
   {
     std::vector<int>& fill = scr_.fill;
@@ -119,6 +118,7 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
   // read a few contiguous runs instead of scattered particle data.
   std::vector<Packed>& packed = scr_.packed;
   packed.resize(n);
+#pragma omp parallel for schedule(static) num_threads(threads)
   for (int k = 0; k < n; ++k) {
     const int i = cell_list[k];
     packed[k] = {p.x[i].x, p.x[i].y, p.x[i].z, p.radius[i]};
@@ -172,14 +172,40 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
   }
   built_ids_ = p.id;
 
-  // Transpose: for each particle the entries where it is the j partner.
+  transpose(n, threads);
+}
+
+// For each particle the entries where it is the j partner, ascending. Each
+// thread counts and then places the entries of a contiguous range of i;
+// thread b's entries for a partner go after those of threads < b, which is
+// the ascending order whatever the thread count.
+void NeighborList::transpose(int n, int threads) {
   t_offset.assign(n + 1, 0);
-  for (int jj : j) ++t_offset[jj + 1];
-  for (int i = 0; i < n; ++i) t_offset[i + 1] += t_offset[i];
   t_entry.resize(j.size());
-  std::vector<int>& fill = scr_.fill;
-  fill.assign(t_offset.begin(), t_offset.end() - 1);
-  for (int k = 0; k < int(j.size()); ++k) t_entry[fill[j[k]]++] = k;
+  std::vector<std::vector<int>>& cnt = scr_.t_count;
+  if (int(cnt.size()) < threads) cnt.resize(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const int nb = omp_get_num_threads(), b = omp_get_thread_num();
+    const int e0 = offset[int(std::int64_t(n) * b / nb)], e1 = offset[int(std::int64_t(n) * (b + 1) / nb)];
+    std::vector<int>& c = cnt[b];
+    c.assign(n, 0);
+    for (int k = e0; k < e1; ++k) ++c[j[k]];
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {  // per partner: total, and each thread's start
+      int s = 0;
+      for (int t = 0; t < nb; ++t) {
+        const int ct = cnt[t][i];
+        cnt[t][i] = s;
+        s += ct;
+      }
+      t_offset[i + 1] = s;
+    }
+#pragma omp single
+    for (int i = 0; i < n; ++i) t_offset[i + 1] += t_offset[i];
+    for (int k = e0; k < e1; ++k) t_entry[t_offset[j[k]] + c[j[k]]++] = k;
+  }
 }
 
 void NeighborList::rebuild_keep_history(const Particles& p, double extra, int threads,
@@ -301,6 +327,7 @@ std::size_t NeighborList::bytes() const {
          [&] {
            std::size_t b = 0;
            for (const auto& v : scr_.block) b += v.capacity() * sizeof(int);
+           for (const auto& v : scr_.t_count) b += v.capacity() * sizeof(int);
            return b;
          }();
 }

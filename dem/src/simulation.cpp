@@ -14,7 +14,6 @@ namespace {
 constexpr double kBaryTol = 1e-8;  // face-region tolerance (LIGGGHTS precision_trimesh, §5)
 constexpr int kBlock = 1024;       // fixed reduction blocks: thread-count independent sums
 
-std::int64_t mesh_key(int m, int t) { return (std::int64_t(m + 1) << 32) | std::int64_t(t); }
 bool nonzero(const ContactHistory& h) {
   return h.plastic != 0 || norm2(h.shear) != 0 || norm2(h.roll) != 0;
 }
@@ -107,85 +106,6 @@ void Simulation::add_observer(long every, std::function<void(const Simulation&)>
   if (every < 1) throw InputError("observer interval must be >= 1 step");
   observer_every_.push_back(every);
   observers_.push_back(std::move(fn));
-}
-
-void Simulation::rebuild() {
-  const int n = int(p_.size());
-  double rmin = 1e300, rmax = 0;
-  for (int i = 0; i < n; ++i) {
-    rmin = std::min(rmin, p_.radius[i]);
-    rmax = std::max(rmax, p_.radius[i]);
-  }
-  // Default skin r_min/2 (= d/4; 2 mm for 4 mm spheres): against 0.2 r_min
-  // it halves the rebuilds of a bed cut by a fast blade for a few more
-  // non-touching list entries (docs/BENCHMARKS.md, DEM solver).
-  if (skin_ <= 0) skin_ = n > 0 ? 0.5 * rmin : 1e-3;
-  gap_ = table_.max_gap(rmax);
-  const bool reorder = cfg_.reorder_every > 0 && rebuilds_ % cfg_.reorder_every == 0 && n > 1;
-  std::vector<int> order;  // old index of the particle now at k (histories follow it)
-  if (reorder) {
-    order = NeighborList::morton_order(p_, 2 * rmax + skin_ + gap_);
-    p_.permute(order);
-    // Only the first slot_count_ slots of a particle are live: gather them
-    // in the new order, then scatter (no full-size copy of the slot array).
-    std::vector<WallSlot> live;
-    std::vector<int> c(n);
-    for (int k = 0; k < n; ++k) {
-      c[k] = slot_count_[order[k]];
-      for (int q = 0; q < c[k]; ++q) live.push_back(slots_[std::size_t(order[k]) * cfg_.wall_slots + q]);
-    }
-    for (int k = 0, pos = 0; k < n; ++k)
-      for (int q = 0; q < c[k]; ++q) slots_[std::size_t(k) * cfg_.wall_slots + q] = live[pos++];
-    slot_count_.swap(c);
-    for (int k = 0; k < n; ++k) index_of_id_[p_.id[k]] = k;
-    bodies_.refresh_indices(index_of_id_);
-  }
-  nl_.rebuild_keep_history(p_, skin_ + gap_, cfg_.threads, reorder ? &order : nullptr);
-  pair_force_.resize(nl_.num_pairs());
-  index_bonds();
-  x_ref_ = p_.x;
-  for (auto& m : meshes_) m.mark_reference();
-
-  // Wall candidates: planes and triangles within r + skin + gap of the centre.
-  cand_off_.assign(n + 1, 0);
-  cand_.clear();
-  plane_ref_.resize(planes_.size());
-  for (std::size_t k = 0; k < planes_.size(); ++k) plane_ref_[k] = planes_[k].point;
-  if (!meshes_.empty()) tri_bins_.build(meshes_, 2 * (rmax + skin_ + gap_));
-  if (!meshes_.empty() || !planes_.empty()) {
-    std::vector<int> count(n, 0);
-    // Order: planes, then mesh m, triangle t ascending (binned = brute force).
-    auto visit = [&](int i, std::vector<int>& near, auto&& fn) {
-      const double cut = p_.radius[i] + skin_ + gap_;
-      for (int k = 0; k < int(planes_.size()); ++k) {
-        const double d = dot(p_.x[i] - planes_[k].point, planes_[k].normal);
-        if (d < cut && d > -cut) fn(std::int64_t(k));
-      }
-      if (meshes_.empty()) return;
-      if (cfg_.brute_force_mesh_search)
-        brute_force_near(meshes_, p_.x[i], cut, near);
-      else
-        tri_bins_.query(p_.x[i], cut, near);
-      for (int g : near) fn(mesh_key(tri_bins_.mesh_of(g), tri_bins_.local_of(g)));
-    };
-#pragma omp parallel num_threads(cfg_.threads)
-    {
-      std::vector<int> near;
-#pragma omp for schedule(dynamic, 64)
-      for (int i = 0; i < n; ++i) visit(i, near, [&](std::int64_t) { ++count[i]; });
-#pragma omp single
-      {
-        for (int i = 0; i < n; ++i) cand_off_[i + 1] = cand_off_[i] + count[i];
-        cand_.resize(cand_off_[n]);
-      }
-#pragma omp for schedule(dynamic, 64)
-      for (int i = 0; i < n; ++i) {
-        int pos = cand_off_[i];
-        visit(i, near, [&](std::int64_t key) { cand_[pos++] = key; });
-      }
-    }
-  }
-  ++rebuilds_;
 }
 
 // Plane and mesh contacts of particle i; fills the new slots (history +

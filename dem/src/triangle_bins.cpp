@@ -45,6 +45,7 @@ void TriangleBins::build(const std::vector<MeshWall>& meshes, double cell) {
     hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
   }
   lo_ = lo;
+  hi_ = hi;
   const double max_cells = 4.0 * nt + 64, max_entries = 8.0 * nt + 1024;
   std::vector<int> box(6 * std::size_t(nt));
   for (;;) {
@@ -95,6 +96,11 @@ void TriangleBins::query(Vec3 x, double cut, std::vector<int>& out) const {
   if (nx_ == 0) return;
   // Padded box: a triangle passing the exact test by rounding is still found.
   const double pad = cut * (1 + 1e-9) + 1e-12;
+  // Most particles of a bed are far from every mesh: reject them on the
+  // meshes' bounding box before any cell arithmetic.
+  if (x.x + pad < lo_.x || x.x - pad > hi_.x || x.y + pad < lo_.y || x.y - pad > hi_.y ||
+      x.z + pad < lo_.z || x.z - pad > hi_.z)
+    return;
   const int x0 = cell_index(x.x - pad, lo_.x, inv_, nx_), x1 = cell_index(x.x + pad, lo_.x, inv_, nx_);
   const int y0 = cell_index(x.y - pad, lo_.y, inv_, ny_), y1 = cell_index(x.y + pad, lo_.y, inv_, ny_);
   const int z0 = cell_index(x.z - pad, lo_.z, inv_, nz_), z1 = cell_index(x.z + pad, lo_.z, inv_, nz_);

@@ -50,6 +50,7 @@ class NeighborList {
 
  private:
   void build_lists(const Particles& p, double extra, int threads);  // all but hist
+  void transpose(int n, int threads);                              // t_offset, t_entry from offset, j
   std::vector<Saved> save_history(const std::int64_t* id) const;
   std::vector<std::int64_t> built_ids_;  ///< p.id at the last build (guards rebuild_same_order)
   std::vector<int> old_offset_, old_j_;  ///< rebuild_same_order scratch (capacity reused)
@@ -61,6 +62,7 @@ class NeighborList {
     std::vector<int> cell_of, cell_start, cell_list, fill;
     std::vector<Packed> packed;
     std::vector<std::vector<int>> block;  // per-thread neighbour runs
+    std::vector<std::vector<int>> t_count;  // per-thread partner counts, then write positions
   } scr_;
 };
 

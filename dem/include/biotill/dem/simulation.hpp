@@ -146,7 +146,8 @@ class Simulation {
 
  private:
   void ensure_forces();
-  void rebuild();
+  void rebuild();                            // simulation_rebuild.cpp
+  void build_wall_candidates(double rmax);  // simulation_rebuild.cpp
   void compute_forces(bool final_kick);
   void dispatch_pair_pass();
   template <int kN, int kT, int kC, int kR>
@@ -191,6 +192,7 @@ class Simulation {
   std::vector<int> cand_off_;
   std::vector<std::int64_t> cand_;
   TriangleBins tri_bins_;  // rebuilt at every rebuild from the current vertices
+  std::vector<std::vector<std::int64_t>> cand_scratch_;  // per-thread candidate runs (capacity reused)
   std::vector<Vec3> plane_force_;
   std::vector<Vec3> plane_ref_;  // plane points at the last rebuild
   std::vector<std::function<void(const Simulation&)>> observers_;

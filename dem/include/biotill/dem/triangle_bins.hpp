@@ -36,7 +36,7 @@ class TriangleBins {
   std::vector<Vec3> corner_;       // 3 per triangle (current positions)
   std::vector<int> mesh_, local_;  // global id -> (mesh, triangle)
   std::vector<int> start_, entry_; // CSR: cell -> global triangle ids
-  Vec3 lo_;
+  Vec3 lo_, hi_;  // bounding box of all triangle corners
   double inv_ = 1;
   int nx_ = 0, ny_ = 0, nz_ = 0;
 };

@@ -1,0 +1,108 @@
+// Simulation neighbour rebuild (declared in simulation.hpp): optional Morton
+// reordering, the particle pair list, and the wall (plane + mesh triangle)
+// candidates of every particle.
+#include <algorithm>
+
+#include <omp.h>
+
+#include "biotill/dem/simulation.hpp"
+
+namespace biotill::dem {
+
+namespace {
+std::int64_t mesh_key(int m, int t) { return (std::int64_t(m + 1) << 32) | std::int64_t(t); }
+}  // namespace
+
+void Simulation::rebuild() {
+  const int n = int(p_.size());
+  double rmin = 1e300, rmax = 0;
+  for (int i = 0; i < n; ++i) {
+    rmin = std::min(rmin, p_.radius[i]);
+    rmax = std::max(rmax, p_.radius[i]);
+  }
+  // Default skin r_min/2 (= d/4; 2 mm for 4 mm spheres): against 0.2 r_min
+  // it halves the rebuilds of a bed cut by a fast blade for a few more
+  // non-touching list entries (docs/BENCHMARKS.md, DEM solver).
+  if (skin_ <= 0) skin_ = n > 0 ? 0.5 * rmin : 1e-3;
+  gap_ = table_.max_gap(rmax);
+  const bool reorder = cfg_.reorder_every > 0 && rebuilds_ % cfg_.reorder_every == 0 && n > 1;
+  std::vector<int> order;  // old index of the particle now at k (histories follow it)
+  if (reorder) {
+    order = NeighborList::morton_order(p_, 2 * rmax + skin_ + gap_);
+    p_.permute(order);
+    // Only the first slot_count_ slots of a particle are live: gather them
+    // in the new order, then scatter (no full-size copy of the slot array).
+    std::vector<WallSlot> live;
+    std::vector<int> c(n);
+    for (int k = 0; k < n; ++k) {
+      c[k] = slot_count_[order[k]];
+      for (int q = 0; q < c[k]; ++q) live.push_back(slots_[std::size_t(order[k]) * cfg_.wall_slots + q]);
+    }
+    for (int k = 0, pos = 0; k < n; ++k)
+      for (int q = 0; q < c[k]; ++q) slots_[std::size_t(k) * cfg_.wall_slots + q] = live[pos++];
+    slot_count_.swap(c);
+    for (int k = 0; k < n; ++k) index_of_id_[p_.id[k]] = k;
+    bodies_.refresh_indices(index_of_id_);
+  }
+  nl_.rebuild_keep_history(p_, skin_ + gap_, cfg_.threads, reorder ? &order : nullptr);
+  pair_force_.resize(nl_.num_pairs());
+  index_bonds();
+  x_ref_ = p_.x;
+  for (auto& m : meshes_) m.mark_reference();
+  plane_ref_.resize(planes_.size());
+  for (std::size_t k = 0; k < planes_.size(); ++k) plane_ref_[k] = planes_[k].point;
+  build_wall_candidates(rmax);
+  ++rebuilds_;
+}
+
+// Wall candidates: planes and triangles within r + skin + gap of the centre,
+// per particle in the order planes, then mesh m, triangle t ascending
+// (binned = brute force). One search per particle: each thread fills its
+// own buffer for a contiguous particle range, and the buffers are joined in
+// range order, so the result does not depend on the thread count.
+void Simulation::build_wall_candidates(double rmax) {
+  const int n = int(p_.size());
+  cand_off_.assign(n + 1, 0);
+  cand_.clear();
+  if (meshes_.empty() && planes_.empty()) return;
+  if (!meshes_.empty()) tri_bins_.build(meshes_, 2 * (rmax + skin_ + gap_));
+  const int np = int(planes_.size());
+  std::vector<std::vector<std::int64_t>>& buf = cand_scratch_;
+  if (int(buf.size()) < cfg_.threads) buf.resize(cfg_.threads);
+  int nblocks = 1;
+#pragma omp parallel num_threads(cfg_.threads)
+  {
+    const int nb = omp_get_num_threads(), b = omp_get_thread_num();
+#pragma omp single
+    nblocks = nb;
+    const int lo = int(std::int64_t(n) * b / nb), hi = int(std::int64_t(n) * (b + 1) / nb);
+    std::vector<std::int64_t>& out = buf[b];
+    out.clear();
+    std::vector<int> near;
+    for (int i = lo; i < hi; ++i) {
+      const std::size_t first = out.size();
+      const Vec3 xi = p_.x[i];
+      const double cut = p_.radius[i] + skin_ + gap_;
+      for (int k = 0; k < np; ++k) {
+        const double d = dot(xi - planes_[k].point, planes_[k].normal);
+        if (d < cut && d > -cut) out.push_back(k);
+      }
+      if (!meshes_.empty()) {
+        if (cfg_.brute_force_mesh_search)
+          brute_force_near(meshes_, xi, cut, near);
+        else
+          tri_bins_.query(xi, cut, near);
+        for (int g : near) out.push_back(mesh_key(tri_bins_.mesh_of(g), tri_bins_.local_of(g)));
+      }
+      cand_off_[i + 1] = int(out.size() - first);
+    }
+  }
+  for (int i = 0; i < n; ++i) cand_off_[i + 1] += cand_off_[i];
+  cand_.resize(cand_off_[n]);
+  for (int b = 0; b < nblocks; ++b) {
+    const int lo = int(std::int64_t(n) * b / nblocks);
+    std::copy(buf[b].begin(), buf[b].end(), cand_.begin() + cand_off_[lo]);
+  }
+}
+
+}  // namespace biotill::dem
