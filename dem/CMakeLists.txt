@@ -15,6 +15,7 @@ biotill_add_library(dem
     src/clump_bodies.cpp
     src/simulation.cpp
     src/simulation_rebuild.cpp
+    src/simulation_verlet.cpp
     src/simulation_bonds.cpp
     src/simulation_mesh.cpp
     src/mesh_loads.cpp

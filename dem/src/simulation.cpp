@@ -438,12 +438,14 @@ void Simulation::step() {
     dmax = std::max(dmax, bodies_.drift(p_, x_ref_, cfg_.dt, cfg_.threads));
   }
   move_walls();
-  double dmesh = 0;
-  for (const auto& m : meshes_) dmesh = std::max(dmesh, m.max_displacement());
-  for (std::size_t k = 0; k < planes_.size(); ++k)
-    dmesh = std::max(dmesh, norm(planes_[k].point - plane_ref_[k]));
-  // A pair can close by d_i + d_j, a particle-triangle pair by d_i + d_mesh.
-  if (dmax + std::max(dmax, dmesh) > skin_) rebuild();
+  // A pair can close by d_i + d_j, a particle-wall pair by d_i + d_wall
+  // (simulation_verlet.cpp); walls alone refresh only the wall candidates.
+  if (2 * dmax > skin_ && (cfg_.classic_rebuild_test || !pair_list_complete(dmax))) {
+    rebuild();
+  } else if ((!meshes_.empty() || !planes_.empty()) && wall_candidates_stale(dmax)) {
+    build_wall_candidates(max_radius());
+    cand_excess_ = dmax;
+  }
   compute_forces(true);  // includes the closing half kick
   time_ += cfg_.dt;
   ++steps_;
@@ -498,7 +500,7 @@ std::size_t Simulation::num_contacts() const {
 
 std::size_t Simulation::memory_bytes() const {
   return p_.size() * p_.bytes_per_particle() + nl_.bytes() + pair_force_.size() * sizeof(PairForce) +
-         x_ref_.size() * sizeof(Vec3) + slots_.size() * (sizeof(WallSlot) + sizeof(SlotForce)) +
+         (x_ref_.size() + x_cref_.size()) * sizeof(Vec3) + slots_.size() * (sizeof(WallSlot) + sizeof(SlotForce)) +
          wall_torque_.size() * sizeof(Vec3) + slot_count_.size() * sizeof(int) +
          index_of_id_.size() * sizeof(int) + cand_.size() * sizeof(std::int64_t) + bodies_.bytes();
 }

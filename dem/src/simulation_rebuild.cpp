@@ -48,11 +48,15 @@ void Simulation::rebuild() {
   pair_force_.resize(nl_.num_pairs());
   index_bonds();
   x_ref_ = p_.x;
-  for (auto& m : meshes_) m.mark_reference();
-  plane_ref_.resize(planes_.size());
-  for (std::size_t k = 0; k < planes_.size(); ++k) plane_ref_[k] = planes_[k].point;
   build_wall_candidates(rmax);
+  cand_excess_ = 0;
   ++rebuilds_;
+}
+
+double Simulation::max_radius() const {
+  double r = 0;
+  for (double x : p_.radius) r = std::max(r, x);
+  return r;
 }
 
 // Wall candidates: planes and triangles within r + skin + gap of the centre,
@@ -62,6 +66,11 @@ void Simulation::rebuild() {
 // range order, so the result does not depend on the thread count.
 void Simulation::build_wall_candidates(double rmax) {
   const int n = int(p_.size());
+  ++wall_searches_;
+  x_cref_ = p_.x;
+  for (auto& m : meshes_) m.mark_reference();
+  plane_ref_.resize(planes_.size());
+  for (std::size_t k = 0; k < planes_.size(); ++k) plane_ref_[k] = planes_[k].point;
   cand_off_.assign(n + 1, 0);
   cand_.clear();
   if (meshes_.empty() && planes_.empty()) return;

@@ -18,7 +18,7 @@ namespace biotill::dem {
 
 namespace {
 constexpr char kMagic[8] = {'B', 'T', 'D', 'E', 'M', 'C', 'K', '1'};
-constexpr std::uint32_t kVersion = 3, kByteOrder = 0x01020304;
+constexpr std::uint32_t kVersion = 4, kByteOrder = 0x01020304;
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
@@ -111,6 +111,9 @@ void Simulation::save_state(std::ostream& out) const {
   w.put_vec(slot_wear_);
   w.put_vec(cand_off_);
   w.put_vec(cand_);
+  w.put_vec(x_cref_);
+  w.put(cand_excess_);
+  w.put(std::int64_t(wall_searches_));
 
   const std::string& payload = w.bytes();
   detail::StateWriter h;
@@ -140,8 +143,8 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
   const auto version = hr.get<std::uint32_t>("version");
   const auto order = hr.get<std::uint32_t>("byte order");
   if (order != kByteOrder) bad("checkpoint was written on a machine with another byte order");
-  if (version != kVersion)
-    bad("checkpoint format version " + std::to_string(version) + " is not supported (this build reads " +
+  if (version != kVersion && version != 3)  // 3: no separate wall-candidate reference
+    bad("checkpoint format version " + std::to_string(version) + " is not supported (this build reads 3 and " +
         std::to_string(kVersion) + ")");
   for (std::size_t s : {sizeof(Vec3), sizeof(ContactHistory), sizeof(WallSlot), sizeof(PairForce),
                         sizeof(SlotForce)})
@@ -268,6 +271,15 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
   s.slot_wear_ = r.get_vec<double>("wall slot wear rates");
   s.cand_off_ = r.get_vec<int>("candidate offsets");
   s.cand_ = r.get_vec<std::int64_t>("candidates");
+  if (version >= 4) {
+    s.x_cref_ = r.get_vec<Vec3>("wall-candidate reference positions");
+    s.cand_excess_ = r.get<double>("wall-candidate reference offset");
+    s.wall_searches_ = long(r.get<std::int64_t>("wall-candidate searches"));
+  } else {  // version 3 searched the wall candidates at every rebuild only
+    s.x_cref_ = s.x_ref_;
+    s.cand_excess_ = 0;
+    s.wall_searches_ = s.rebuilds_;
+  }
   if (!r.at_end()) r.mismatch("unexpected bytes after the last array");
 
   // Structural checks, so that a bad file cannot index out of bounds later.
@@ -280,7 +292,8 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
     return true;
   };
   if (built && (!csr_ok(nl.offset, n, npairs) || !csr_ok(nl.t_offset, n, npairs) || nl.hist.size() != npairs ||
-                nl.t_entry.size() != npairs || s.pair_force_.size() != npairs || s.x_ref_.size() != n))
+                nl.t_entry.size() != npairs || s.pair_force_.size() != npairs || s.x_ref_.size() != n ||
+                s.x_cref_.size() != n))
     r.mismatch("inconsistent neighbour list");
   for (int jj : nl.j)
     if (jj < 0 || std::size_t(jj) >= n) r.mismatch("neighbour index out of range");

@@ -10,12 +10,18 @@
 using namespace dem_test;
 
 namespace {
-std::vector<double> run_bed(int threads) {
+struct BedRun {
+  std::vector<double> state;
+  long rebuilds = 0, wall_searches = 0;
+};
+
+BedRun run_bed_with(int threads, int reorder_every, bool classic_rebuild) {
   const ContactModelSpec s = cohesive_spec(true);
   SimulationConfig c;
   c.dt = 4e-6;
   c.threads = threads;
-  c.reorder_every = 2;
+  c.reorder_every = reorder_every;
+  c.classic_rebuild_test = classic_rebuild;
   Simulation sim(table(s), c);
   sim.add_box({0, 0, 0}, {0.06, 0.06, 0.2}, 0);
   MeshWall f = floor_mesh(0.03, 3, 0, 0.002);
@@ -33,9 +39,24 @@ std::vector<double> run_bed(int threads) {
   std::vector<double> out = state_by_id(sim);
   const Vec3 fm = sim.mesh(0).force(), tm = sim.mesh(0).torque_about_pivot();
   for (double q : {fm.x, fm.y, fm.z, tm.x, tm.y, tm.z, sim.plane_force(4).z}) out.push_back(q);
-  return out;
+  return {out, sim.num_rebuilds(), sim.num_wall_searches()};
 }
+
+std::vector<double> run_bed(int threads) { return run_bed_with(threads, 2, false).state; }
 }  // namespace
+
+// Keeping the pair list while no unlisted pair is in reach (and searching
+// wall candidates on their own) changes only when lists are rebuilt: without
+// Morton reordering the trajectory is bitwise that of the classic
+// 2 d_max > skin rule, with fewer rebuilds.
+TEST(DemDeterminism, ListKeptUntilAPairComesIntoReachSameTrajectory) {
+  const BedRun classic = run_bed_with(1, 0, true);
+  const BedRun kept = run_bed_with(1, 0, false);
+  ASSERT_EQ(classic.state.size(), kept.state.size());
+  EXPECT_EQ(std::memcmp(classic.state.data(), kept.state.data(), kept.state.size() * sizeof(double)), 0);
+  EXPECT_LT(kept.rebuilds, classic.rebuilds);
+  EXPECT_GE(kept.wall_searches, kept.rebuilds);
+}
 
 TEST(DemDeterminism, OneAndTwoThreadsBitwiseIdentical) {
   const auto a = run_bed(1);

@@ -53,7 +53,8 @@ std::vector<double> run_sweep(bool brute, int threads, double* mesh_force) {
                        {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)});
       }
   sim.run(500);
-  EXPECT_GT(sim.num_rebuilds(), 2);
+  EXPECT_GE(sim.num_rebuilds(), 2);       // a reorder after the first build
+  EXPECT_GT(sim.num_wall_searches(), 4);  // the spinning plate refreshes its candidates
   std::vector<double> out = state_by_id(sim);
   const Vec3 fm = sim.mesh(0).force(), tm = sim.mesh(0).torque_about_pivot();
   for (double q : {fm.x, fm.y, fm.z, tm.x, tm.y, tm.z}) out.push_back(q);

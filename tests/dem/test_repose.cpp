@@ -35,21 +35,32 @@ std::filesystem::path temp_dir(const std::string& name) {
 }  // namespace
 
 TEST(DemRepose, AngleRisesWithSlidingAndRollingFriction) {
-  const HeapResult lo = run_heap(small_case(0.2, 0.02));
-  const HeapResult hi = run_heap(small_case(0.7, 0.3));
-  const double alo = lo.angle.angle * 180 / M_PI, ahi = hi.angle.angle * 180 / M_PI;
+  // Two seeded realizations per setting: one 500-sphere heap's angle
+  // scatters by several degrees between realizations (other seed, or only
+  // another summation order from other Morton reorder times: 9-19 deg at
+  // mu = 0.2 and 22-26 deg at mu = 0.7 in 2026-12-17 runs), and so does the
+  // quality of the cone fit (R^2 0.70-0.97).
+  double alo = 0, ahi = 0, rlo = 0, rhi = 0;
+  for (std::uint64_t seed : {1, 2}) {
+    HeapCase clo = small_case(0.2, 0.02), chi = small_case(0.7, 0.3);
+    clo.seed = chi.seed = seed;
+    const HeapResult lo = run_heap(clo);
+    const HeapResult hi = run_heap(chi);
+    alo += 0.5 * lo.angle.angle * 180 / M_PI;
+    ahi += 0.5 * hi.angle.angle * 180 / M_PI;
+    rlo += 0.5 * lo.angle.r_squared;
+    rhi += 0.5 * hi.angle.r_squared;
+    EXPECT_LT(lo.ke_per_weight, 1e-4);  // settled
+    EXPECT_LT(hi.ke_per_weight, 1e-4);
+    EXPECT_GT(lo.angle.radius, hi.angle.radius);  // the low-friction heap spreads wider
+  }
   RecordProperty("angle_low_deg", std::to_string(alo));
   RecordProperty("angle_high_deg", std::to_string(ahi));
-  // Observed 12.1 deg and 28.8 deg: the rise is far above the run-to-run
-  // scatter of such small heaps (a few degrees).
-  EXPECT_GT(ahi - alo, 8.0);
+  EXPECT_GT(ahi - alo, 6.0);
   EXPECT_GT(alo, 3.0);
   EXPECT_LT(ahi, 45.0);
-  EXPECT_GT(lo.angle.r_squared, 0.9);
-  EXPECT_GT(hi.angle.r_squared, 0.9);
-  EXPECT_LT(lo.ke_per_weight, 1e-4);  // settled
-  EXPECT_LT(hi.ke_per_weight, 1e-4);
-  EXPECT_GT(lo.angle.radius, hi.angle.radius);  // the low-friction heap spreads wider
+  EXPECT_GT(rlo, 0.75);
+  EXPECT_GT(rhi, 0.75);
 }
 
 TEST(DemRepose, InitialStateIsSeededAndInsideTheCylinder) {

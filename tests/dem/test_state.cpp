@@ -31,8 +31,13 @@ std::string error_of(Simulation& sim, const std::string& bytes) {
 
 TEST(DemState, SaveLoadContinuesBitwiseOn1And2Threads) {
   auto straight = cohesive_bed(1);
-  straight->run(300);
-  EXPECT_GT(straight->num_rebuilds(), 3);  // rebuilds (and reorderings, every 2nd) on both sides of the save
+  straight->run(150);
+  const long rebuilds = straight->num_rebuilds(), searches = straight->num_wall_searches();
+  straight->run(150);
+  // Rebuilds (and reorderings, every 2nd) and wall-candidate searches on both sides of the save.
+  EXPECT_GE(rebuilds, 2);
+  EXPECT_GT(straight->num_rebuilds(), rebuilds);
+  EXPECT_GT(straight->num_wall_searches(), searches);
   for (int threads : {1, 2}) {
     const std::string bytes = saved_after(threads, 150);
     auto resumed = cohesive_bed(threads);

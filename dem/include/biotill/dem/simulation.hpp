@@ -7,6 +7,7 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "biotill/dem/clump_bodies.hpp"
@@ -27,6 +28,9 @@ struct SimulationConfig {
   int threads = 1;              ///< OpenMP threads of every loop
   int reorder_every = 10;       ///< Morton reordering every this many rebuilds (0 = never)
   bool brute_force_mesh_search = false;  ///< test only: every triangle per particle, not the bins
+  /// Test only: rebuild the pair list whenever 2 d_max > skin instead of
+  /// first checking whether a pair really came into reach (simulation_verlet.cpp).
+  bool classic_rebuild_test = false;
   /// Simultaneous wall contacts a particle may have (1..kMaxWallSlots). A
   /// particle on a mesh edge sampled finer than its size touches one vertex or
   /// edge per segment (blade meshes: up to ~12); memory grows ~150 B per slot.
@@ -127,6 +131,8 @@ class Simulation {
   /// Number of touching particle-particle and particle-wall contacts.
   std::size_t num_contacts() const;
   long num_rebuilds() const { return rebuilds_; }
+  /// Wall-candidate searches (at every rebuild, and alone when only walls moved).
+  long num_wall_searches() const { return wall_searches_; }
   /// Memory of particle, neighbour, history and force buffers, bytes.
   std::size_t memory_bytes() const;
 
@@ -148,6 +154,9 @@ class Simulation {
   void ensure_forces();
   void rebuild();                            // simulation_rebuild.cpp
   void build_wall_candidates(double rmax);  // simulation_rebuild.cpp
+  bool pair_list_complete(double dmax);      // simulation_verlet.cpp
+  double max_radius() const;                 // simulation_rebuild.cpp
+  bool wall_candidates_stale(double dmax) const;  // simulation_verlet.cpp
   void compute_forces(bool final_kick);
   void dispatch_pair_pass();
   template <int kN, int kT, int kC, int kR>
@@ -176,7 +185,11 @@ class Simulation {
     Vec3 f, tj;
   };
   std::vector<PairForce> pair_force_;
-  std::vector<Vec3> x_ref_;  // positions at the last rebuild
+  std::vector<Vec3> x_ref_;   // positions at the last rebuild
+  std::vector<Vec3> x_cref_;  // positions at the last wall-candidate search
+  double cand_excess_ = 0;    // max |x_cref_ - x_ref_|, m
+  std::vector<int> verlet_fast_;                              // pair_list_complete scratch
+  std::vector<std::pair<std::int64_t, int>> verlet_keyed_;  // pair_list_complete scratch
   std::vector<int> index_of_id_;
   // Wall contacts: cfg_.wall_slots per particle, with per-slot results.
   std::vector<WallSlot> slots_;
@@ -194,11 +207,11 @@ class Simulation {
   TriangleBins tri_bins_;  // rebuilt at every rebuild from the current vertices
   std::vector<std::vector<std::int64_t>> cand_scratch_;  // per-thread candidate runs (capacity reused)
   std::vector<Vec3> plane_force_;
-  std::vector<Vec3> plane_ref_;  // plane points at the last rebuild
+  std::vector<Vec3> plane_ref_;  // plane points at the last wall-candidate search
   std::vector<std::function<void(const Simulation&)>> observers_;
   std::vector<long> observer_every_;
   double skin_ = 0, gap_ = 0, time_ = 0;
-  long steps_ = 0, rebuilds_ = 0;
+  long steps_ = 0, rebuilds_ = 0, wall_searches_ = 0;
   bool forces_valid_ = false;
 };
 
