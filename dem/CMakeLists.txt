@@ -15,6 +15,8 @@ biotill_add_library(dem
     src/clump_bodies.cpp
     src/simulation.cpp
     src/simulation_rebuild.cpp
+    src/simulation_forces.cpp
+    src/simulation_walls.cpp
     src/simulation_verlet.cpp
     src/simulation_bonds.cpp
     src/simulation_mesh.cpp

@@ -266,9 +266,6 @@ void NeighborList::rebuild_keep_history(const Particles& p, double extra, int th
 }
 
 namespace {
-bool nonzero(const ContactHistory& h) {
-  return h.plastic != 0 || norm2(h.shear) != 0 || norm2(h.roll) != 0;
-}
 std::uint64_t make_key(std::int64_t a, std::int64_t b) {
   return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
 }
@@ -283,7 +280,7 @@ std::vector<NeighborList::Saved> NeighborList::save_history(const std::int64_t* 
   const int n = int(offset.size()) - 1;
   for (int i = 0; i < n; ++i) {
     for (int k = offset[i]; k < offset[i + 1]; ++k) {
-      if (!nonzero(hist[k])) continue;
+      if (!any_history(hist[k])) continue;
       const std::int64_t a = id[i], b = id[j[k]];
       ContactHistory h = hist[k];
       if (a > b) {  // store oriented with the smaller id as i

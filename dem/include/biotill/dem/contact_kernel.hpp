@@ -22,6 +22,11 @@ struct ContactHistory {
   double plastic = 0;  ///< m, delta_0 (seed 004) or delta_max (§4)
 };
 
+/// Whether a history is non-zero (a contact that must be reset on separation).
+inline bool any_history(const ContactHistory& h) {
+  return h.plastic != 0 || norm2(h.shear) != 0 || norm2(h.roll) != 0;
+}
+
 struct ContactInput {
   Vec3 n;             ///< unit normal from j (or wall) towards i
   double delta;       ///< m overlap (> 0 in contact; JKR accepts >= delta_c)

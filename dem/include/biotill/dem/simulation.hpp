@@ -157,10 +157,15 @@ class Simulation {
   bool pair_list_complete(double dmax);      // simulation_verlet.cpp
   double max_radius() const;                 // simulation_rebuild.cpp
   bool wall_candidates_stale(double dmax) const;  // simulation_verlet.cpp
+  // Force pass (simulation_forces.cpp, simulation_walls.cpp): one parallel
+  // region; the *_rows members are worksharing loops run inside it.
+  static constexpr int kWallBlock = 1024;  // fixed wall-resultant blocks: thread-count independent sums
   void compute_forces(bool final_kick);
-  void dispatch_pair_pass();
+  void dispatch_pair_rows();
   template <int kN, int kT, int kC, int kR>
-  void pair_pass();
+  void pair_rows();
+  void wall_rows(int& failed, std::string& failure);
+  void reduce_rows(bool final_kick);
   void move_walls();
   void index_bonds();
   void bond_pass();
@@ -198,13 +203,13 @@ class Simulation {
     Vec3 f, torque;  // force and torque on the particle
   };
   std::vector<SlotForce> slot_force_;
-  std::vector<Vec3> wall_torque_;
+  std::vector<Vec3> wall_torque_;  // per slot: torque on a mesh about its pivot
   std::vector<double> slot_wear_;  // per slot: |F_n| |v_t,rel| for meshes tracking loads
-  std::vector<Vec3> wall_part_;  // per-block wall sums  // per slot: torque on a mesh about its pivot
-  // Mesh candidates per particle (CSR of keys), built at rebuild.
+  std::vector<Vec3> wall_part_;    // per kWallBlock block: wall force / mesh torque sums
+  // Wall candidates per particle (CSR of keys: planes, then mesh triangles).
   std::vector<int> cand_off_;
   std::vector<std::int64_t> cand_;
-  TriangleBins tri_bins_;  // rebuilt at every rebuild from the current vertices
+  TriangleBins tri_bins_;  // rebuilt at every wall-candidate search from the current vertices
   std::vector<std::vector<std::int64_t>> cand_scratch_;  // per-thread candidate runs (capacity reused)
   std::vector<Vec3> plane_force_;
   std::vector<Vec3> plane_ref_;  // plane points at the last wall-candidate search

@@ -1,0 +1,169 @@
+// Plane and mesh wall contacts of the force pass (declared in
+// simulation.hpp): per particle the new wall slots from its candidates, and
+// per fixed block of particles the wall resultants.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "biotill/common/error.hpp"
+#include "biotill/dem/simulation.hpp"
+
+namespace biotill::dem {
+
+namespace {
+constexpr double kBaryTol = 1e-8;  // face-region tolerance (LIGGGHTS precision_trimesh, §5)
+
+[[noreturn]] void too_many_wall_contacts(std::int64_t id, int slots) {
+  throw NumericalError("particle id " + std::to_string(id) + ": more than " + std::to_string(slots) +
+                       " simultaneous wall contacts (raise SimulationConfig::wall_slots, deck key "
+                       "neighbour.wall_slots, or use a mesh whose edges are not sampled finer than the particles)");
+}
+}  // namespace
+
+// Plane and mesh contacts of particle i; fills the new slots (history +
+// forces). Only touches particle i's data, so it runs inside the parallel
+// particle loop.
+void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
+  const WallSlot* old = &slots_[std::size_t(i) * cfg_.wall_slots];
+  const int nold = slot_count_[i];
+  SlotForce* sf = &slot_force_[std::size_t(i) * cfg_.wall_slots];
+  const Vec3 xi = p_.x[i];
+  const double ri = p_.radius[i];
+  const double reach = ri + gap_;
+  const int ti = p_.type[i];
+  auto find_old = [&](std::int64_t key) -> const WallSlot* {
+    for (int q = 0; q < nold; ++q)
+      if (old[q].key == key) return &old[q];
+    return nullptr;
+  };
+
+  nnew = 0;
+  const int c0 = cand_off_[i], c1 = cand_off_[i + 1];
+  const std::int64_t np = std::int64_t(planes_.size());
+  for (int c = c0; c < c1 && cand_[c] < np; ++c) {
+    const int k = int(cand_[c]);
+    const PlaneWall& w = planes_[k];
+    const double d = dot(xi - w.point, w.normal);
+    if (d >= reach || d <= 0) continue;
+    const WallSlot* o = find_old(k);
+    const PairConst& pc = table_.pair(ti, w.material);
+    ContactInput in{w.normal, ri - d, d, ri, 0.0, p_.mass[i], 0.0, p_.v[i] - w.velocity, p_.w[i], {}};
+    ContactHistory h = o ? o->h : ContactHistory{};
+    ContactOutput res;
+    if (!compute_contact(pc, in, cfg_.dt, h, res)) continue;
+    if (nnew >= cfg_.wall_slots) too_many_wall_contacts(p_.id[i], cfg_.wall_slots);
+    out[nnew] = {k, h};
+    sf[nnew] = {res.f, res.ti};
+    ++nnew;
+  }
+  // Persisting contacts first so that they win the coplanar rejection (§5 item 4).
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int c = c0; c < c1; ++c) {
+      const std::int64_t key = cand_[c];
+      if (key < np) continue;  // planes done above
+      const WallSlot* o = find_old(key);
+      if ((pass == 0) != (o != nullptr)) continue;
+      const int m = int((key >> 32) - 1), t = int(key & 0xffffffff);
+      const MeshWall& mw = meshes_[m];
+      const auto& V = mw.vertices();
+      const auto& tr = mw.triangle(t);
+      const TriHit hit = closest_on_triangle(xi, V[tr[0]], V[tr[1]], V[tr[2]], kBaryTol);
+      if (hit.dist2 >= reach * reach || hit.dist2 <= 0) continue;
+      // §5 items 1-3: a contact in an inactive edge/corner region is owned by
+      // another triangle (or by the coplanar face) and gives no contact here.
+      switch (hit.feature) {
+        case TriFeature::face: break;
+        case TriFeature::edge0: if (!mw.edge_active(t, 0)) continue; break;
+        case TriFeature::edge1: if (!mw.edge_active(t, 1)) continue; break;
+        case TriFeature::edge2: if (!mw.edge_active(t, 2)) continue; break;
+        case TriFeature::vertex0: if (!mw.corner_active(t, 0)) continue; break;
+        case TriFeature::vertex1: if (!mw.corner_active(t, 1)) continue; break;
+        case TriFeature::vertex2: if (!mw.corner_active(t, 2)) continue; break;
+      }
+      ContactHistory h = o ? o->h : ContactHistory{};
+      if (hit.feature == TriFeature::face) {
+        bool rejected = false;
+        for (int q = 0; q < nnew && !rejected; ++q) {
+          const std::int64_t k2 = out[q].key;
+          if ((k2 >> 32) - 1 == m && mw.coplanar_neighbours(t, int(k2 & 0xffffffff))) rejected = true;
+        }
+        if (rejected) continue;
+        if (!o) {  // hand-over from a coplanar neighbour that had the contact last step
+          for (int q = 0; q < nold; ++q) {
+            const std::int64_t k2 = old[q].key;
+            if ((k2 >> 32) - 1 == m && mw.coplanar_neighbours(t, int(k2 & 0xffffffff))) {
+              h = old[q].h;
+              break;
+            }
+          }
+        }
+      }
+      const double d = std::sqrt(hit.dist2);
+      const Vec3 nrm = (1.0 / d) * (xi - hit.point);
+      const PairConst& pc = table_.pair(ti, mw.material());
+      ContactInput in{nrm, ri - d, d, ri, 0.0, p_.mass[i], 0.0, p_.v[i] - mw.velocity_at(hit.point),
+                      p_.w[i], {}};
+      ContactOutput res;
+      if (!compute_contact(pc, in, cfg_.dt, h, res)) continue;
+      if (nnew >= cfg_.wall_slots) too_many_wall_contacts(p_.id[i], cfg_.wall_slots);
+      out[nnew] = {key, h};
+      sf[nnew] = {res.f, res.ti};
+      // Mesh torque about its pivot: the contact force -F acts at hit.point.
+      wall_torque_[std::size_t(i) * cfg_.wall_slots + nnew] = cross(hit.point - mw.pivot(), -res.f);
+      if (mw.tracks_loads()) {  // Archard sliding speed, surface model as in the kernel (§1.4)
+        const double ci = ri - 0.5 * in.delta;
+        const Vec3 vt = in.vrel - dot(in.vrel, nrm) * nrm - cross(ci * in.wi, nrm);
+        slot_wear_[std::size_t(i) * cfg_.wall_slots + nnew] = std::abs(res.fn) * norm(vt);
+      }
+      ++nnew;
+    }
+  }
+}
+
+// Worksharing loop (inside the force pass's parallel region, no barrier at
+// the end) over fixed blocks of kWallBlock particles: new wall slots, then
+// the block's sums of wall forces and mesh torques (ascending particle and
+// slot order within a block, blocks summed in order afterwards: the totals
+// do not depend on the thread count).
+void Simulation::wall_rows(int& failed, std::string& failure) {
+  const int n = int(p_.size());
+  const int np = int(planes_.size()), nm = int(meshes_.size());
+  const int nw = np + 2 * nm;
+  const int nb = (n + kWallBlock - 1) / kWallBlock;
+  WallSlot fresh[kMaxWallSlots];
+#pragma omp for schedule(dynamic, 1) nowait
+  for (int b = 0; b < nb; ++b) {
+    Vec3* acc = nw > 0 ? &wall_part_[std::size_t(b) * nw] : nullptr;
+    for (int i = b * kWallBlock; i < std::min(n, (b + 1) * kWallBlock); ++i) {
+      if (cand_off_.empty() || cand_off_[i] == cand_off_[i + 1]) {
+        slot_count_[i] = 0;
+        continue;
+      }
+      int nnew = 0;
+      try {
+        wall_contacts(i, fresh, nnew);
+      } catch (const std::exception& e) {
+#pragma omp critical(dem_failure)
+        {
+          failed = 1;
+          failure = e.what();
+        }
+      }
+      const std::size_t s0 = std::size_t(i) * cfg_.wall_slots;
+      std::copy(fresh, fresh + nnew, &slots_[s0]);
+      slot_count_[i] = nnew;
+      for (int q = 0; q < nnew; ++q) {
+        const std::int64_t key = fresh[q].key;
+        if (key < np) {
+          acc[key] -= slot_force_[s0 + q].f;
+        } else {
+          const int m = int((key >> 32) - 1);
+          acc[np + 2 * m] -= slot_force_[s0 + q].f;
+          acc[np + 2 * m + 1] += wall_torque_[s0 + q];
+        }
+      }
+    }
+  }
+}
+
+}  // namespace biotill::dem
