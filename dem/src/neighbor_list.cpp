@@ -181,7 +181,7 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
 // the ascending order whatever the thread count.
 void NeighborList::transpose(int n, int threads) {
   t_offset.assign(n + 1, 0);
-  t_entry.resize(j.size());
+  t_pos.resize(j.size());
   std::vector<std::vector<int>>& cnt = scr_.t_count;
   if (int(cnt.size()) < threads) cnt.resize(threads);
 #pragma omp parallel num_threads(threads)
@@ -204,7 +204,7 @@ void NeighborList::transpose(int n, int threads) {
     }
 #pragma omp single
     for (int i = 0; i < n; ++i) t_offset[i + 1] += t_offset[i];
-    for (int k = e0; k < e1; ++k) t_entry[t_offset[j[k]] + c[j[k]]++] = k;
+    for (int k = e0; k < e1; ++k) t_pos[k] = t_offset[j[k]] + c[j[k]]++;
   }
 }
 
@@ -315,7 +315,7 @@ void NeighborList::restore_history(const Particles& p, const std::vector<Saved>&
 }
 
 std::size_t NeighborList::bytes() const {
-  return (offset.size() + j.size() + t_offset.size() + t_entry.size()) * sizeof(int) +
+  return (offset.size() + j.size() + t_offset.size() + t_pos.size()) * sizeof(int) +
          hist.size() * sizeof(ContactHistory) + built_ids_.size() * sizeof(std::int64_t) +
          (old_offset_.capacity() + old_j_.capacity()) * sizeof(int) +
          old_hist_.capacity() * sizeof(ContactHistory) +

@@ -27,8 +27,9 @@ void Simulation::pair_rows() {
   const int* Type = p_.type.data();
   const int* off = nl_.offset.data();
   const int* J = nl_.j.data();
+  const int* TP = nl_.t_pos.data();
   ContactHistory* H = nl_.hist.data();
-  PairForce* PF = pair_force_.data();
+  PairForce* PF = pair_force_.data();  // in transposed order: the reduction reads it contiguously
   const char* BE = bonded_entry_.empty() ? nullptr : bonded_entry_.data();
   const int* Body = p_.body.data();
   const Vec3 g = cfg_.gravity;
@@ -49,7 +50,7 @@ void Simulation::pair_rows() {
       const double rsum = ri + rj;
       const double r2 = norm2(d);
       ContactHistory& h = H[k];
-      PairForce& pf = PF[k];
+      PairForce& pf = PF[TP[k]];
       const double reach = rsum + gap;
       if (r2 >= reach * reach || r2 == 0.0 || (BE && BE[k])) {
         pf = PairForce{};
@@ -115,7 +116,7 @@ void Simulation::reduce_rows(bool final_kick) {
   for (int i = 0; i < n; ++i) {
     Vec3 f = p_.f[i], t = p_.t[i];  // gravity + own entries, from pair_rows
     for (int q = nl_.t_offset[i]; q < nl_.t_offset[i + 1]; ++q) {
-      const PairForce& pf = pair_force_[nl_.t_entry[q]];
+      const PairForce& pf = pair_force_[q];
       f -= pf.f;
       t += pf.tj;
     }

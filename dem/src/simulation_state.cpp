@@ -100,7 +100,7 @@ void Simulation::save_state(std::ostream& out) const {
   w.put_vec(nl_.j);
   w.put_vec(nl_.hist);
   w.put_vec(nl_.t_offset);
-  w.put_vec(nl_.t_entry);
+  w.put_vec(nl_.t_pos);
   w.put_vec(nl_.built_ids());
   w.put_vec(pair_force_);
   w.put_vec(x_ref_);
@@ -260,7 +260,7 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
   nl.j = r.get_vec<int>("neighbours");
   nl.hist = r.get_vec<ContactHistory>("contact histories");
   nl.t_offset = r.get_vec<int>("transposed offsets");
-  nl.t_entry = r.get_vec<int>("transposed entries");
+  nl.t_pos = r.get_vec<int>(version >= 4 ? "transposed positions" : "transposed entries");
   nl.set_built_ids(r.get_vec<std::int64_t>("neighbour list ids"));
   s.pair_force_ = r.get_vec<PairForce>("pair forces");
   s.x_ref_ = r.get_vec<Vec3>("reference positions");
@@ -292,14 +292,22 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
     return true;
   };
   if (built && (!csr_ok(nl.offset, n, npairs) || !csr_ok(nl.t_offset, n, npairs) || nl.hist.size() != npairs ||
-                nl.t_entry.size() != npairs || s.pair_force_.size() != npairs || s.x_ref_.size() != n ||
+                nl.t_pos.size() != npairs || s.pair_force_.size() != npairs || s.x_ref_.size() != n ||
                 s.x_cref_.size() != n))
     r.mismatch("inconsistent neighbour list");
   for (int jj : nl.j)
     if (jj < 0 || std::size_t(jj) >= n) r.mismatch("neighbour index out of range");
   if (nl.built_ids().size() > n) r.mismatch("neighbour list ids out of range");
-  for (int e : nl.t_entry)
-    if (e < 0 || std::size_t(e) >= npairs) r.mismatch("transposed entry out of range");
+  for (int e : nl.t_pos)
+    if (e < 0 || std::size_t(e) >= npairs) r.mismatch("transposed index out of range");
+  if (version == 3) {  // entry per transposed slot and pair forces in entry order -> slot per entry, slot order
+    const std::vector<int> entry = nl.t_pos;
+    const std::vector<PairForce> pf = s.pair_force_;
+    for (std::size_t q = 0; q < npairs; ++q) {
+      nl.t_pos[entry[q]] = int(q);
+      s.pair_force_[q] = pf[entry[q]];
+    }
+  }
   if (s.slots_.size() != n * cfg_.wall_slots || s.slot_count_.size() != n || s.slot_force_.size() != n * cfg_.wall_slots ||
       (!s.wall_torque_.empty() && s.wall_torque_.size() != n * cfg_.wall_slots))
     r.mismatch("wall slot arrays of the wrong size");

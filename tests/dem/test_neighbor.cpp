@@ -37,14 +37,19 @@ TEST(DemNeighbor, MatchesBruteForce) {
     }
   EXPECT_EQ(got, want);
   EXPECT_GT(want.size(), 100u);
-  // Transposed index lists every entry exactly once.
-  std::size_t tot = 0;
+  // Transposed index: every entry in its own slot, within its partner's
+  // range, and in ascending entry order there.
+  std::vector<int> entry_at(nl.num_pairs(), -1);
+  for (int k = 0; k < int(nl.num_pairs()); ++k) {
+    const int q = nl.t_pos[k], jj = nl.j[k];
+    ASSERT_TRUE(q >= 0 && q < int(nl.num_pairs()));
+    EXPECT_EQ(entry_at[q], -1);
+    entry_at[q] = k;
+    EXPECT_GE(q, nl.t_offset[jj]);
+    EXPECT_LT(q, nl.t_offset[jj + 1]);
+  }
   for (int i = 0; i < int(p.size()); ++i)
-    for (int q = nl.t_offset[i]; q < nl.t_offset[i + 1]; ++q) {
-      EXPECT_EQ(nl.j[nl.t_entry[q]], i);
-      ++tot;
-    }
-  EXPECT_EQ(tot, nl.num_pairs());
+    for (int q = nl.t_offset[i] + 1; q < nl.t_offset[i + 1]; ++q) EXPECT_LT(entry_at[q - 1], entry_at[q]);
 }
 
 TEST(DemNeighbor, HistorySurvivesReorderAndRebuild) {

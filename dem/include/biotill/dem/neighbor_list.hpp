@@ -46,11 +46,15 @@ class NeighborList {
   std::vector<int> offset;             ///< size n+1, entries of i: [offset[i], offset[i+1])
   std::vector<int> j;                  ///< neighbour index per entry
   std::vector<ContactHistory> hist;    ///< per entry
-  std::vector<int> t_offset, t_entry;  ///< entries in which p is the j partner, ascending
+  /// Transposed index: the entries in which p is the j partner occupy the
+  /// slots [t_offset[p], t_offset[p+1]) in ascending entry order, and entry k
+  /// sits at slot t_pos[k] (so a per-entry j-side result written at t_pos[k]
+  /// is read contiguously per particle).
+  std::vector<int> t_offset, t_pos;
 
  private:
   void build_lists(const Particles& p, double extra, int threads);  // all but hist
-  void transpose(int n, int threads);                              // t_offset, t_entry from offset, j
+  void transpose(int n, int threads);                              // t_offset, t_pos from offset, j
   std::vector<Saved> save_history(const std::int64_t* id) const;
   std::vector<std::int64_t> built_ids_;  ///< p.id at the last build (guards rebuild_same_order)
   std::vector<int> old_offset_, old_j_;  ///< rebuild_same_order scratch (capacity reused)
