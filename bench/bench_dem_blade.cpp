@@ -135,13 +135,14 @@ void BM_DemBladeBed(benchmark::State& state) {
   const std::size_t ntri = blade.num_triangles();
   sim.add_mesh(std::move(blade));
   sim.run(env_long("BIOTILL_BENCH_ENTRY_STEPS", 150));
-  const long rb0 = sim.num_rebuilds(), st0 = sim.steps_done();
+  const long rb0 = sim.num_rebuilds(), ws0 = sim.num_wall_searches(), st0 = sim.steps_done();
   for (auto _ : state) sim.step();
   const long steps = sim.steps_done() - st0;
   state.SetItemsProcessed(state.iterations() * n);  // items/s = particle-steps/s
   state.counters["bytes_per_particle"] = double(sim.memory_bytes()) / n;
   state.counters["contacts_per_particle"] = double(sim.num_contacts()) / n;
   state.counters["rebuilds_per_step"] = double(sim.num_rebuilds() - rb0) / double(steps);
+  state.counters["wall_searches_per_step"] = double(sim.num_wall_searches() - ws0) / double(steps);
   state.counters["mesh_triangles"] = double(ntri);
   state.counters["blade_Fx_N"] = sim.mesh(0).force().x;
   state.counters["blade_Fz_N"] = sim.mesh(0).force().z;
