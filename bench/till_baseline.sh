@@ -12,8 +12,10 @@ THREADS=${3:-2}
 mkdir -p "$OUT"
 args=(till --blade it245 --soil yrd-loam --scale paper --bin 500x250x160 --rpm 240 --speed 0.5 --depth 100
       --vtk-frames 0 --threads "$THREADS" --cache "$OUT/bed-cache")
-echo "== bed (prepared once, then from the cache)"
-"$BUILD/biotill" --quiet "${args[@]}" --out "$OUT/warmup" >/dev/null
+if ! ls "$OUT/bed-cache"/bed-*.bin >/dev/null 2>&1; then
+  echo "== bed (prepared once, then from the cache)"
+  "$BUILD/biotill" --quiet "${args[@]}" --out "$OUT/warmup" >/dev/null
+fi
 echo "== timed run, $THREADS threads"
 start=$(date +%s.%N)
 "$BUILD/biotill" --quiet "${args[@]}" --out "$OUT/run"

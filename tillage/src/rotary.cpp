@@ -264,6 +264,15 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   const auto wall0 = std::chrono::steady_clock::now();
 
   auto sim = bed_simulation(bed, r.dt, s.threads);
+  // No front wall: the blade enters the bin through it, and a wall there
+  // pinches soil against the blade wherever the blade sweeps back across
+  // x = 0 (the first revolutions' back sweep, soil thrown against the wall
+  // face above the surface): 6 kN spikes in the stiff sandy-loam-stones soil.
+  // The plane is moved far behind the start (the bed's front face is free).
+  for (std::size_t k = 0; k < sim->num_planes(); ++k) {
+    dem::PlaneWall& pl = sim->plane(int(k));
+    if (pl.normal.x > 0.999 && std::abs(pl.point.x) < 1e-12) pl.point.x = r.start_x - 2 * r.radius - 1.0;
+  }
   // Blade mesh in m, tip forward at shaft height at t = 0 (phase 0).
   const auto [ca, sa] = tip_forward_rotation(s.blade_mm);
   std::vector<dem::Vec3> v;
