@@ -13,6 +13,11 @@ echo "== biotill blade it245 (reference)"
 "$BIN" blade it245 --out "$OUT/it245.stl"
 echo "== biotill blade bionic (IT245 with the claw's inner curve as side cutting edge)"
 "$BIN" blade bionic --fit-outer "$DEMO/fit_outer.json" --fit-inner "$DEMO/fit_inner.json" --out "$OUT/bionic.stl"
+# The same two blades as DEM meshes for the tillage stage (docs/tillage.md
+# "DEM blade settings": no 1 mm bevel, 15 deg bend facets).
+"$BIN" blade it245 --set bevel=off --set bend_step=15 --out "$OUT/it245_dem.stl" >/dev/null
+"$BIN" blade bionic --fit-outer "$DEMO/fit_outer.json" --fit-inner "$DEMO/fit_inner.json" --set bevel=off \
+  --set bend_step=15 --out "$OUT/bionic_dem.stl" >/dev/null
 echo "== biotill blade bionic --set mode=literal (seed 000: extrude 11 mm, trim above F, scale)"
 "$BIN" blade bionic --set mode=literal --fit-outer "$DEMO/fit_outer.json" --fit-inner "$DEMO/fit_inner.json" \
   --out "$OUT/bionic_literal.stl"

@@ -3,7 +3,8 @@
 # bionic blade and the IT245 reference of the blade stage tilled in the same
 # cached quick-scale bed of seed 000's soil at its baseline (240 rpm,
 # 0.5 m/s, 100 mm); prints both mean torques and the difference in per cent.
-#   scripts/demo_till.sh BUILD_DIR DEMO_DIR   (DEMO_DIR/blades holds bionic.stl, it245.stl)
+#   scripts/demo_till.sh BUILD_DIR DEMO_DIR   (DEMO_DIR/blades holds bionic_dem.stl, it245_dem.stl:
+#   the demo's blades with the DEM mesh settings, no bevel)
 set -euo pipefail
 BUILD=${1:-build}
 DEMO=${2:-out/demo}
@@ -12,8 +13,8 @@ OUT="$DEMO/till"
 CACHE="$DEMO/bed-cache"
 mkdir -p "$OUT"
 for b in it245 bionic; do
-  echo "== biotill till --blade $DEMO/blades/$b.stl (yrd-loam, quick scale, 240 rpm, 0.5 m/s, 100 mm)"
-  "$BIN" till --blade "$DEMO/blades/$b.stl" --soil yrd-loam --scale quick --rpm 240 --speed 0.5 --depth 100 \
+  echo "== biotill till --blade $DEMO/blades/${b}_dem.stl (yrd-loam, quick scale, 240 rpm, 0.5 m/s, 100 mm)"
+  "$BIN" till --blade "$DEMO/blades/${b}_dem.stl" --soil yrd-loam --scale quick --rpm 240 --speed 0.5 --depth 100 \
     --threads 2 --cache "$CACHE" --out "$OUT/$b"
 done
 python3 - "$OUT" <<'PY'

@@ -4,11 +4,13 @@
 # at 240 rpm (0.5 m/s), two steady revolutions each; writes
 # OUT/table9_ours.csv (ours beside the paper's DEM torques) and prints it.
 #   scripts/seed000_table9.sh BUILD_DIR OUT_DIR BIONIC_STL [THREADS]
+# BIONIC_STL: the bionic blade with the DEM mesh settings, as `make demo`
+# writes it (out/demo/blades/bionic_dem.stl: --set bevel=off --set bend_step=15).
 # The paper's values: tillage/data/seed000_dem_torque_table9.csv.
 set -euo pipefail
 BUILD=${1:?build dir}
 OUT=${2:?output dir}
-BIONIC=${3:?bionic blade STL (e.g. out/demo/blades/bionic.stl from make demo)}
+BIONIC=${3:?bionic blade STL (e.g. out/demo/blades/bionic_dem.stl from make demo)}
 THREADS=${4:-2}
 BIN="$BUILD/biotill"
 HERE=$(cd "$(dirname "$0")/.." && pwd)
