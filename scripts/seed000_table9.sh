@@ -21,7 +21,7 @@ run() {  # blade rpm depth
   local dir="$OUT/$name-${rpm}rpm-${depth}mm"
   if [ ! -f "$dir/summary.json" ]; then
     "$BIN" --quiet till --blade "$blade" --soil yrd-loam --scale quick --rpm "$rpm" --speed 0.5 --depth "$depth" \
-      --steady-revolutions 2 --vtk-frames 0 --threads "$THREADS" --cache "$OUT/bed-cache" --out "$dir" >/dev/null
+      --steady-revolutions 2 --wall-slots 32 --vtk-frames 0 --threads "$THREADS" --cache "$OUT/bed-cache" --out "$dir" >/dev/null
   fi
 }
 for b in it245 bionic; do

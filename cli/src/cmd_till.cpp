@@ -28,7 +28,7 @@ struct TillArgs {
       deck;
   double rpm = 240, speed = 0.5, depth_mm = 100;
   bool no_cache = false;
-  int threads = 1, blade_count = 1, per_flange = 1, steady = 1, vtk_frames = 20;
+  int threads = 1, wall_slots = 16, blade_count = 1, per_flange = 1, steady = 1, vtk_frames = 20;
   std::uint64_t seed = 1;
 };
 
@@ -66,6 +66,11 @@ Runner setup_till(CLI::App& sub) {
   sub.add_option("--steady-revolutions", a->steady, "Revolutions averaged after the skipped first bite")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sub.add_option("--wall-slots", a->wall_slots,
+                 "Simultaneous wall contacts per particle (1..32); raise it when a finely sampled blade edge "
+                 "touches a particle at more vertices")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 32));
   sub.add_option("--vtk-frames", a->vtk_frames, "VTK snapshots (soil + blade) over the run into OUT/vtk; 0: none")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
@@ -109,6 +114,7 @@ Runner setup_till(CLI::App& sub) {
       rs.blade_name = std::filesystem::path(a->blade).stem().string();
     }
     rs.steady_revolutions = a->steady;
+    rs.wall_slots = a->wall_slots;
     rs.progress = [](const dem::RunProgress& p) { info(dem::progress_line(p)); };
     rs.rpm = a->rpm;
     rs.speed = a->speed;

@@ -263,7 +263,7 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   const double sign = r.omega > 0 ? 1.0 : -1.0;
   const auto wall0 = std::chrono::steady_clock::now();
 
-  auto sim = bed_simulation(bed, r.dt, s.threads);
+  auto sim = bed_simulation(bed, r.dt, s.threads, s.wall_slots);
   // No front wall: the blade enters the bin through it, and a wall there
   // pinches soil against the blade wherever the blade sweeps back across
   // x = 0 (the first revolutions' back sweep, soil thrown against the wall
@@ -362,7 +362,7 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   }
   double n = 0;
   for (const auto& q : r.series) {
-    if (q.t < r.t_steady) continue;
+    if (q.t < r.t_steady || q.t > r.t_end) continue;  // the window of torque_stats
     n += 1;
     r.mean_drive_torque += q.drive_torque;
     r.mean_fx += q.fx, r.mean_fy += q.fy, r.mean_fz += q.fz;

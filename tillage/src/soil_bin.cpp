@@ -103,13 +103,13 @@ std::vector<BedParticle> trimmed(const dem::Simulation& sim, double surface) {
 }
 
 std::unique_ptr<dem::Simulation> make_sim(const SoilPreset& preset, const BinSize& b, double dt,
-                                          const std::vector<BedParticle>& ps, int threads) {
+                                          const std::vector<BedParticle>& ps, int threads, int wall_slots = 16) {
   dem::SimulationConfig cfg;
   cfg.dt = dt;
   cfg.threads = threads;
   // A particle on a blade's finely sampled cutting edge touches up to ~12 edge
   // vertices (docs/tillage.md "DEM blade settings").
-  cfg.wall_slots = 16;
+  cfg.wall_slots = wall_slots;
   auto sim = std::make_unique<dem::Simulation>(contact_table(preset), cfg);
   const int wall = preset.tool_material;
   // Floor and four sides; the top stays open (the blade enters from x < 0
@@ -277,8 +277,10 @@ SoilBed prepare_bed(const BinSpec& spec, const std::filesystem::path& cache_dir)
   return bed;
 }
 
-std::unique_ptr<dem::Simulation> bed_simulation(const SoilBed& bed, double dt, int threads) {
-  auto sim = make_sim(bed.preset, bed.size, dt > 0 ? dt : bed.dt, bed.particles, threads);
+std::unique_ptr<dem::Simulation> bed_simulation(const SoilBed& bed, double dt, int threads, int wall_slots) {
+  if (wall_slots < 1 || wall_slots > dem::Simulation::kMaxWallSlots)
+    throw InputError("wall_slots = " + std::to_string(wall_slots) + " must be in 1.." + std::to_string(dem::Simulation::kMaxWallSlots));
+  auto sim = make_sim(bed.preset, bed.size, dt > 0 ? dt : bed.dt, bed.particles, threads, wall_slots);
   if (bed.preset.bond) {
     const int type = sim->add_bond_type(*bed.preset.bond);
     // EDEM forms bonds between particles within the contact radius at the

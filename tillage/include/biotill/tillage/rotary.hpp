@@ -36,6 +36,9 @@ struct RotarySpec {
   long sample_every = 10;         ///< steps between samples
   double dt = 0;                  ///< s; 0 = bed dt, capped so the tip moves <= 0.1 r_min per step
   int threads = 1;
+  /// Simultaneous wall contacts per particle (1..32): a blade whose edges are
+  /// sampled finer than the particles (a claw-curve edge) may need 32.
+  int wall_slots = 16;
   /// Blades on the shaft (a roller from blades/roller.hpp: 10 in seed 000);
   /// the per-blade torque is the shaft torque / blade_count.
   int blade_count = 1;

@@ -87,8 +87,11 @@ SoilBed prepare_bed(const BinSpec& spec, const std::filesystem::path& cache_dir 
 
 /// A simulation holding the bed: the preset's contact table, floor and four
 /// side planes (tool material), the particles at rest, bonds formed between
-/// touching particles of bonded layers. `dt` 0 = bed.dt.
-std::unique_ptr<dem::Simulation> bed_simulation(const SoilBed& bed, double dt = 0, int threads = 1);
+/// touching particles of bonded layers. `dt` 0 = bed.dt. `wall_slots`:
+/// simultaneous wall contacts per particle (1..dem::Simulation::kMaxWallSlots; a mesh
+/// sampled finer than the particles needs more, InputError outside).
+std::unique_ptr<dem::Simulation> bed_simulation(const SoilBed& bed, double dt = 0, int threads = 1,
+                                                int wall_slots = 16);
 
 namespace detail {
 /// Compact bed file (magic, counts, metadata, particles, FNV checksum).
