@@ -78,6 +78,9 @@ TEST(TillCli, BadInputNamesTheProblem) {
   auto bin = run_cli("till --bin 400x150 --no-cache --out " + out.string());
   EXPECT_EQ(bin.code, 2);
   EXPECT_NE(bin.err.find("--bin '400x150'"), std::string::npos) << bin.err;
+  auto slots = run_cli("till --wall-slots 40 --no-cache --out " + out.string());
+  EXPECT_EQ(slots.code, 2);
+  EXPECT_NE(slots.err.find("--wall-slots"), std::string::npos) << slots.err;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
 }
 
