@@ -22,6 +22,7 @@ biotill_add_library(tillage
     src/rotary_write.cpp
     src/rotary_plots.cpp
     src/blade_regions.cpp
+    src/vtk_recorder.cpp
     src/calib_util.cpp
     src/chisel.cpp
     src/shear_box.cpp

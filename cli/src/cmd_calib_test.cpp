@@ -26,7 +26,7 @@ namespace {
 
 struct CalibArgs {
   std::string test, soil = "yrd-loam", scale = "quick", out, bin, cache;
-  double depth_mm = 220, speed = 0.94;
+  double depth_mm = 220, speed = 0.94, vtk_interval = 0.05;
   std::vector<double> normal_kpa;
   bool no_cache = false;
   int threads = 1;
@@ -34,6 +34,15 @@ struct CalibArgs {
 };
 
 std::filesystem::path bed_cache(const CalibArgs& a) { return bed_cache_dir(a.cache, a.no_cache); }
+
+// VTK snapshots into OUT/vtk (one subfolder per normal stress for shear).
+template <class Spec>
+void set_vtk(Spec& s, const CalibArgs& a) {
+  if (a.vtk_interval <= 0) return;
+  s.vtk_dir = std::filesystem::path(a.out) / "vtk";
+  s.vtk_interval_s = a.vtk_interval;
+  info("VTK snapshots for ParaView every " + fmt::format("{:.3g}", a.vtk_interval) + " s into " + s.vtk_dir.string());
+}
 
 void warn_all(const std::vector<std::string>& ws) {
   for (const auto& w : ws) warn(w);
@@ -50,6 +59,7 @@ int run_chisel(const CalibArgs& a, const tillage::SoilPreset& preset) {
   cs.depth = a.depth_mm * 1e-3;
   cs.speed = a.speed;
   cs.threads = a.threads;
+  set_vtk(cs, a);
   // Input errors of the test before the (long) bed preparation.
   tillage::plan_chisel(tillage::planned_bed(bs), cs);
   const auto cache = bed_cache(a);
@@ -80,6 +90,7 @@ int run_shear(const CalibArgs& a, const tillage::SoilPreset& preset) {
   }
   s.seed = a.seed;
   s.threads = a.threads;
+  set_vtk(s, a);
   const auto plan = tillage::plan_shear_box(preset, s);
   info(fmt::format("shear box {:.0f} mm square, halves {:.0f} mm, ~{} particles, {} normal stress(es)", plan.side * 1e3,
                    plan.half_height * 1e3, plan.particles, s.normal_stresses.size()));
@@ -104,6 +115,7 @@ int run_slide(const CalibArgs& a, const tillage::SoilPreset& preset) {
   if (!a.normal_kpa.empty()) s.normal_stress = a.normal_kpa[0] * 1e3;
   s.seed = a.seed;
   s.threads = a.threads;
+  set_vtk(s, a);
   const auto r = tillage::run_slide_plate(preset, s);
   warn_all(r.warnings);
   tillage::write_slide_plate(a.out, r, s, preset);
@@ -116,6 +128,7 @@ int run_repose(const CalibArgs& a, const tillage::SoilPreset& preset) {
   tillage::ReposeSpec s;
   s.seed = a.seed;
   s.threads = a.threads;
+  set_vtk(s, a);
   const auto plan = tillage::plan_repose(preset, s);
   info(fmt::format("repose: {} particles, cylinder radius {:.0f} mm, {:.3g} s simulated", plan.particles,
                    plan.column_radius * 1e3, plan.t_end));
@@ -152,7 +165,11 @@ Runner setup_calib(CLI::App& sub) {
       ->check(CLI::PositiveNumber);
   sub.add_option("--cache", a->cache, "chisel: folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   sub.add_flag("--no-cache", a->no_cache, "chisel: prepare the bed without reading or writing the cache");
-  sub.add_option("--out", a->out, "Output folder: summary.json, timeseries.csv, PNG plots")->required();
+  sub.add_option("--vtk-interval", a->vtk_interval,
+                 "Simulated seconds between VTK snapshots (soil + tool meshes) in OUT/vtk for ParaView; 0: none")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  sub.add_option("--out", a->out, "Output folder: summary.json, timeseries.csv, PNG plots, vtk/")->required();
   return [a]() -> int {
     const bool chisel = a->test == "chisel";
     if (!chisel && a->test != "repose" && a->test != "shear" && a->test != "slide")

@@ -46,6 +46,10 @@ TEST(CalibTestCli, SlideReportsBothFrictionCoefficients) {
   EXPECT_GT(j["metrics"]["mu_effective"]["value"].get<double>(), 0.2);
   EXPECT_TRUE(fs::exists(out / "friction.png"));
   EXPECT_NE(slurp(out / "timeseries.csv").find("friction_force_N"), std::string::npos);
+  // VTK snapshots for ParaView (default every 0.05 s): soil and the frame mesh.
+  EXPECT_TRUE(fs::exists(out / "vtk" / "soil.pvd"));
+  EXPECT_TRUE(fs::exists(out / "vtk" / "frame.pvd"));
+  EXPECT_TRUE(fs::exists(out / "vtk" / "soil_000000.vtp"));
   fs::remove_all(out);
 }
 

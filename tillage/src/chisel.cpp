@@ -2,6 +2,7 @@
 // translated at constant speed through the bed; its draft is the soil's force
 // on it along -x. Geometry and window choices: docs/tillage.md "Chisel draft".
 #include "biotill/tillage/chisel.hpp"
+#include "biotill/tillage/vtk_recorder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -154,7 +155,10 @@ ChiselResult run_chisel(const SoilBed& bed, const ChiselSpec& s) {
     const dem::Vec3 f = m.force();
     r.series.push_back({sm.time(), m.displacement().x - margin, f.x, f.y, f.z, -f.x});
   });
+  VtkRecorder vtk(s.vtk_dir, s.vtk_interval_s, {"shank"});
+  vtk.attach(*sim);
   sim->run(r.steps);
+  vtk.finish();
   std::vector<double> x, d, fy, fz;
   for (const auto& q : r.series) x.push_back(q.travel), d.push_back(q.draft), fy.push_back(q.fy), fz.push_back(q.fz);
   const auto wd = detail::window_mean(x, d, r.window_begin, r.window_end, kTest);

@@ -2,6 +2,7 @@
 // column and the cylinder mesh (the engine's repose case, validated against
 // LIGGGHTS in docs/VALIDATION.md), the preset gives the materials and laws.
 #include "biotill/tillage/repose_test.hpp"
+#include "biotill/tillage/vtk_recorder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -76,7 +77,10 @@ ReposeResult run_repose(const SoilPreset& p, const ReposeSpec& s) {
   sim.add_observer(every, [&r](const dem::Simulation& sm) {
     r.series.push_back({sm.time(), sm.kinetic_energy(), sm.mesh(0).displacement().z});
   });
+  VtkRecorder vtk(s.vtk_dir, s.vtk_interval_s, {"cylinder"});
+  vtk.attach(sim);
   sim.run(r.steps);
+  vtk.finish();
   const dem::Particles& q = sim.particles();
   std::vector<dem::Vec3> x(q.x.begin(), q.x.end());
   double weight = 0, dmean = 0, ket = 0;

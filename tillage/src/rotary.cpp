@@ -15,7 +15,7 @@
 
 #include "biotill/blades/blade.hpp"
 #include "biotill/common/error.hpp"
-#include "biotill/dem/vtk.hpp"
+#include "biotill/tillage/vtk_recorder.hpp"
 #include "biotill/geometry/mesh_io.hpp"
 
 namespace biotill::tillage {
@@ -314,19 +314,8 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
     r.series.push_back(q);
     sample_track(tr, sm, q.t >= r.t_entry, q.t >= r.t_steady, zone_sum, zone_n, zone_samples);
   });
-  std::vector<dem::PvdEntry> pvd;
-  const bool vtk = !s.vtk_dir.empty() && s.vtk_every > 0;
-  if (vtk) {
-    std::error_code ec;
-    std::filesystem::create_directories(s.vtk_dir, ec);
-    if (ec) throw IoError("rotary test: cannot create " + s.vtk_dir.string() + ": " + ec.message());
-    sim->add_observer(s.vtk_every, [&](const dem::Simulation& sm) {
-      const std::string stem = fmt::format("{:06d}", r.vtk_frames++);
-      dem::write_particles_vtp(s.vtk_dir / ("soil_" + stem + ".vtp"), sm);
-      dem::write_mesh_vtp(s.vtk_dir / ("blade_" + stem + ".vtp"), sm.mesh(0));
-      pvd.push_back({sm.time(), stem});
-    });
-  }
+  VtkRecorder vtk(s.vtk_dir, s.vtk_every > 0 ? double(s.vtk_every) * r.dt : 0.0, {"blade"});
+  vtk.attach(*sim);
   // In chunks of about a wall second for the progress callback.
   long done = 0, chunk = std::max<long>(1, std::min<long>(r.steps, 20));
   while (done < r.steps) {
@@ -351,15 +340,8 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   const dem::MeshWall& m = sim->mesh(0);
   r.triangle_wear_m3.resize(m.loads().size());
   for (std::size_t t = 0; t < r.triangle_wear_m3.size(); ++t) r.triangle_wear_m3[t] = m.loads().wear_volume(int(t));
-  if (vtk) {
-    std::vector<dem::PvdEntry> soil, blade;
-    for (const auto& e : pvd) {
-      soil.push_back({e.time_s, "soil_" + e.file + ".vtp"});
-      blade.push_back({e.time_s, "blade_" + e.file + ".vtp"});
-    }
-    dem::write_pvd(s.vtk_dir / "soil.pvd", soil);
-    dem::write_pvd(s.vtk_dir / "blade.pvd", blade);
-  }
+  vtk.finish();
+  r.vtk_frames = vtk.frames();
   double n = 0;
   for (const auto& q : r.series) {
     if (q.t < r.t_steady || q.t > r.t_end) continue;  // the window of torque_stats

@@ -3,6 +3,7 @@
 // servo lid, then move the lower half at constant speed with the lid still
 // servo-controlled (constant normal stress, the sample may dilate).
 #include "biotill/tillage/shear_box.hpp"
+#include "biotill/tillage/vtk_recorder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -133,6 +134,10 @@ ShearRun shear_one(const SoilPreset& p, const ShearBoxSpec& s, const ShearBoxRes
   ShearRun run;
   run.normal_stress = sigma;
   run.particles = sim->particles().size();
+  // One VTK folder per normal stress (a fresh sample each).
+  VtkRecorder vtk(s.vtk_dir.empty() ? s.vtk_dir : s.vtk_dir / fmt::format("sigma_{:.0f}kPa", sigma * 1e-3),
+                  s.vtk_interval_s, {"lower_half", "upper_half"});
+  vtk.attach(*sim);
   sim->run(std::max(1L, std::lround(s.settle_time / plan.dt)));
   // Lid onto the settled sample, then servo to the normal force.
   sim->plane(lid).point.z = detail::top_of_particles(sim->particles()) + 0.1 * rmax;
@@ -178,6 +183,7 @@ ShearRun shear_one(const SoilPreset& p, const ShearBoxSpec& s, const ShearBoxRes
     n = 0;
   };
   while (sim->mesh(0).displacement().x < dmax) servo.run_chunk(*sim, s.servo_chunk, per_step);
+  vtk.finish();
   if (run.series.size() < 4) throw NumericalError("shear box test: fewer than 4 samples; lower sample_every");
   std::vector<double> x, tau, sg;
   for (const auto& q : run.series) x.push_back(q.displacement), tau.push_back(q.shear_stress), sg.push_back(q.normal_stress);

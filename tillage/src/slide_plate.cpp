@@ -3,6 +3,7 @@
 // mu_eff. The frame's lower edge sits half a smallest radius above the plate:
 // no particle can pass under it and the frame never touches the plate.
 #include "biotill/tillage/slide_plate.hpp"
+#include "biotill/tillage/vtk_recorder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -73,6 +74,8 @@ SlidePlateResult run_slide_plate(const SoilPreset& p, const SlidePlateSpec& s) {
   sim->add_mesh(dem::MeshWall(std::move(frame.v), std::move(frame.t), wall));
   for (const auto& q : spheres) sim->add_sphere(q.x, q.radius, mat);
   r.particles = sim->particles().size();
+  VtkRecorder vtk(s.vtk_dir, s.vtk_interval_s, {"frame"});
+  vtk.attach(*sim);
   sim->run(std::max(1L, std::lround(s.settle_time / r.dt)));
   sim->plane(lid).point.z = detail::top_of_particles(sim->particles()) + 0.1 * rmax;
   detail::LidServo servo{lid, s.normal_stress * A, s.servo_speed, s.servo_band};
@@ -96,6 +99,7 @@ SlidePlateResult run_slide_plate(const SoilPreset& p, const SlidePlateSpec& s) {
     n = 0;
   };
   while (travel < r.window_end) servo.run_chunk(*sim, s.servo_chunk, per_step);
+  vtk.finish();
   std::vector<double> x, t, nf, ratio;
   for (const auto& q : r.series)
     x.push_back(q.travel), t.push_back(q.friction_force), nf.push_back(q.normal_force), ratio.push_back(q.ratio);

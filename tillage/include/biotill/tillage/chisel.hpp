@@ -38,6 +38,10 @@ struct ChiselGeometry {
 geometry::TriMesh chisel_mesh(const ChiselGeometry& g);
 
 struct ChiselSpec {
+  /// VTK snapshots (soil + meshes, ParaView .pvd) into this folder every
+  /// vtk_interval_s of simulated time; empty or 0: none.
+  std::filesystem::path vtk_dir;
+  double vtk_interval_s = 0;
   ChiselGeometry geometry;
   double speed = 0.94;        ///< m/s travel (seed 000 §4)
   double depth = 0.22;        ///< m, lowest point of the shank below the surface (seed 000 §4)

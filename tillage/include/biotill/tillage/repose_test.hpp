@@ -15,6 +15,10 @@
 namespace biotill::tillage {
 
 struct ReposeSpec {
+  /// VTK snapshots (soil + meshes, ParaView .pvd) into this folder every
+  /// vtk_interval_s of simulated time; empty or 0: none.
+  std::filesystem::path vtk_dir;
+  double vtk_interval_s = 0;
   int particles = 1500;
   double column_diameters = 16;   ///< cylinder diameter in mean particle diameters
   double solid_fraction = 0.25;   ///< of the loose initial column (random insertion)

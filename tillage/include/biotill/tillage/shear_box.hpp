@@ -33,6 +33,10 @@ struct MohrCoulombFit {
 MohrCoulombFit mohr_coulomb_fit(const std::vector<double>& sigma, const std::vector<double>& tau);
 
 struct ShearBoxSpec {
+  /// VTK snapshots (soil + meshes, ParaView .pvd) into this folder every
+  /// vtk_interval_s of simulated time; empty or 0: none.
+  std::filesystem::path vtk_dir;
+  double vtk_interval_s = 0;
   /// Normal stresses, Pa (seed 000 §5: 12, 18, 24, 30, 40, 50 kPa).
   std::vector<double> normal_stresses{12e3, 18e3, 24e3, 30e3, 40e3, 50e3};
   double box_diameters = 8;        ///< box side in mean particle diameters

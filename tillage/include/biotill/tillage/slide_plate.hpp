@@ -15,6 +15,10 @@
 namespace biotill::tillage {
 
 struct SlidePlateSpec {
+  /// VTK snapshots (soil + meshes, ParaView .pvd) into this folder every
+  /// vtk_interval_s of simulated time; empty or 0: none.
+  std::filesystem::path vtk_dir;
+  double vtk_interval_s = 0;
   double normal_stress = 2e3;      ///< Pa on the lid
   double block_diameters = 8;      ///< block side in mean particle diameters
   double height_diameters = 4;     ///< block height in mean particle diameters
