@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "empty_bed.hpp"
 #include "biotill/common/error.hpp"
 #include "biotill/geometry/checks.hpp"
 #include "biotill/tillage/chisel.hpp"
@@ -14,13 +15,7 @@ using namespace biotill;
 using namespace biotill::tillage;
 
 namespace {
-SoilBed empty_bed(double length, double width, double depth) {
-  SoilBed b;
-  b.preset = soil_preset("yrd-loam", Scale::quick);
-  b.size = BinSize{length, width, depth};
-  b.dt = 1e-4;
-  return b;
-}
+using biotill::tillage::test::empty_bed;
 
 const SoilBed& run_bed() {
   static const SoilBed bed = [] {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "empty_bed.hpp"
 #include "biotill/blades/roller.hpp"
 #include "biotill/common/error.hpp"
 #include "biotill/geometry/mesh_io.hpp"
@@ -27,14 +28,7 @@ const geometry::TriMesh& it245() {
   return m;
 }
 
-// A bed without particles: plan_rotary needs only size, preset and dt.
-SoilBed empty_bed(double length, double width, double depth) {
-  SoilBed b;
-  b.preset = soil_preset("yrd-loam", Scale::quick);
-  b.size = BinSize{length, width, depth};
-  b.dt = 1e-4;
-  return b;
-}
+using biotill::tillage::test::empty_bed;
 
 RotarySpec spec(double depth, double rpm) {
   RotarySpec s;
