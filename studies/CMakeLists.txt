@@ -10,4 +10,12 @@ biotill_add_library(studies
     src/params_file.cpp
     src/calibration.cpp
     src/report.cpp
-  DEPS biotill_tillage biotill_doe biotill_plot biotill_common yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+    src/bed_pool.cpp
+    src/model_extensions.cpp
+    src/condition_simulator.cpp
+    src/measured_data.cpp
+    src/residual_analysis.cpp
+    src/candidate_causes.cpp
+    src/diagnosis.cpp
+    src/diagnosis_report.cpp
+  DEPS biotill_tillage biotill_blades biotill_doe biotill_plot biotill_common yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)

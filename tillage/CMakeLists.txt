@@ -4,6 +4,7 @@
 biotill_add_library(tillage
   SOURCES
     src/checks.cpp
+    src/bin_size_text.cpp
     src/torque.cpp
     src/kinematics.cpp
     src/resistance.cpp

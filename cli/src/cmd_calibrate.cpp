@@ -13,6 +13,7 @@
 #include "biotill/studies/report.hpp"
 #include "biotill/studies/virtual_test.hpp"
 #include "commands.hpp"
+#include "job_progress.hpp"
 #include "soil_bin_args.hpp"
 
 namespace biotill::cli {
@@ -28,13 +29,6 @@ struct CalibrateArgs {
   double entry_mm = 0, steady_mm = 0;
   bool no_cache = false, screening_only = false;
 };
-
-std::string duration(double s) {
-  if (s < 0) return "?";
-  if (s < 120) return fmt::format("{:.0f} s", s);
-  if (s < 7200) return fmt::format("{:.1f} min", s / 60);
-  return fmt::format("{:.1f} h", s / 3600);
-}
 
 int run(const CalibrateArgs& a) {
   studies::VirtualTest test;
@@ -65,12 +59,7 @@ int run(const CalibrateArgs& a) {
   ro.cache_dir = a.no_cache ? std::filesystem::path{}
                             : !a.cache.empty() ? std::filesystem::path(a.cache)
                                                : std::filesystem::path(a.out) / "jobs";
-  ro.progress = [](const studies::Progress& p) {
-    // Quiet for instant jobs: every job when they are slow, else every 10th.
-    if (p.done != p.total && p.elapsed_s < 2 && p.done % 10 != 0) return;
-    info(fmt::format("  {}/{} jobs ({} computed, {} cached), {:.2g} jobs/s, ETA {} [{}]", p.done, p.total,
-                     p.computed, p.cached, p.rate_per_s, duration(p.eta_s), p.last));
-  };
+  ro.progress = print_job_progress;
   studies::JobRunner runner = studies::make_runner(test, ro);
   studies::CalibrationOptions co;
   co.alpha = a.alpha;

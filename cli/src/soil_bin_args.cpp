@@ -1,5 +1,7 @@
 #include "soil_bin_args.hpp"
 
+#include "biotill/tillage/bin_size_text.hpp"
+
 #include <cstdlib>
 #include <sstream>
 
@@ -7,15 +9,7 @@
 
 namespace biotill::cli {
 
-tillage::BinSize parse_bin_mm(const std::string& s) {
-  std::istringstream in(s);
-  tillage::BinSize b;
-  char x1 = 0, x2 = 0;
-  if (!(in >> b.length >> x1 >> b.width >> x2 >> b.depth) || x1 != 'x' || x2 != 'x' || !(in >> std::ws).eof() ||
-      !(b.length > 0 && b.width > 0 && b.depth > 0))
-    throw InputError("--bin '" + s + "': expected LENGTHxWIDTHxDEPTH in millimetres, e.g. 800x250x200");
-  return {b.length * 1e-3, b.width * 1e-3, b.depth * 1e-3};
-}
+tillage::BinSize parse_bin_mm(const std::string& s) { return tillage::parse_bin_size_mm(s, "--bin"); }
 
 std::filesystem::path bed_cache_dir(const std::string& explicit_dir, bool no_cache) {
   if (no_cache) return {};

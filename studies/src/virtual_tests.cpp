@@ -11,6 +11,7 @@
 
 #include "biotill/common/error.hpp"
 #include "biotill/common/spelling.hpp"
+#include "biotill/studies/bed_pool.hpp"
 #include "biotill/studies/soil_parameters.hpp"
 #include "biotill/studies/virtual_test.hpp"
 #include "biotill/tillage/chisel.hpp"
@@ -89,44 +90,6 @@ double vertical_truth(const ParamMap& params) {
 }
 
 // ---- chisel ---------------------------------------------------------------
-/// Beds shared between concurrent jobs: one preparation per bed key.
-class BedPool {
- public:
-  explicit BedPool(std::filesystem::path dir) : dir_(std::move(dir)) {}
-  tillage::SoilBed get(const tillage::BinSpec& spec) {
-    const std::string key = tillage::bed_key(spec);
-    std::shared_future<tillage::SoilBed> f;
-    std::promise<tillage::SoilBed> mine;
-    bool owner = false;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      auto it = beds_.find(key);
-      if (it == beds_.end()) {
-        f = mine.get_future().share();
-        beds_.emplace(key, f);
-        owner = true;
-      } else {
-        f = it->second;
-      }
-    }
-    if (owner) {
-      try {
-        mine.set_value(tillage::prepare_bed(spec, dir_));
-      } catch (...) {
-        mine.set_exception(std::current_exception());
-        std::lock_guard<std::mutex> lock(mu_);
-        beds_.erase(key);  // a later job may try again
-      }
-    }
-    return f.get();
-  }
-
- private:
-  std::filesystem::path dir_;
-  std::mutex mu_;
-  std::map<std::string, std::shared_future<tillage::SoilBed>> beds_;
-};
-
 int replicate_of(const ParamMap& params) {
   const auto it = params.find(kReplicateKey);
   return it == params.end() ? 0 : static_cast<int>(std::lround(it->second));

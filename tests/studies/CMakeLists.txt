@@ -1,4 +1,8 @@
 biotill_add_test(test_studies
-  SOURCES test_jobs.cpp test_params.cpp test_calibration.cpp test_calibrate_cli.cpp
+  SOURCES test_jobs.cpp test_params.cpp test_calibration.cpp test_calibrate_cli.cpp test_diagnosis_units.cpp
   DEPS biotill_studies)
 add_dependencies(test_studies biotill)
+biotill_add_test(test_diagnosis_hidden
+  SOURCES hidden_effects.cpp test_diagnosis_hidden.cpp
+  DEPS biotill_studies fmt::fmt
+  LOCK diagnosis_runs)

@@ -1,0 +1,22 @@
+#include "job_progress.hpp"
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+
+namespace biotill::cli {
+
+std::string duration_text(double s) {
+  if (s < 0) return "?";
+  if (s < 120) return fmt::format("{:.0f} s", s);
+  if (s < 7200) return fmt::format("{:.1f} min", s / 60);
+  return fmt::format("{:.1f} h", s / 3600);
+}
+
+void print_job_progress(const studies::Progress& p) {
+  if (p.done != p.total && p.elapsed_s < 2 && p.done % 10 != 0) return;
+  info(fmt::format("  {}/{} jobs ({} computed, {} cached), {:.2g} jobs/s, ETA {} [{}]", p.done, p.total, p.computed,
+                   p.cached, p.rate_per_s, duration_text(p.eta_s), p.last));
+}
+
+}  // namespace biotill::cli

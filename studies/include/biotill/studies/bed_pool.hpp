@@ -1,0 +1,26 @@
+#pragma once
+// Prepared beds shared between concurrent jobs: one preparation per bed key,
+// on disk in `dir` when it is not empty (tillage/soil_bin.hpp cache).
+#include <filesystem>
+#include <future>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "biotill/tillage/soil_bin.hpp"
+
+namespace biotill::studies {
+
+class BedPool {
+ public:
+  explicit BedPool(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  /// The bed of `spec`, prepared once; a failed preparation may be retried.
+  tillage::SoilBed get(const tillage::BinSpec& spec);
+
+ private:
+  std::filesystem::path dir_;
+  std::mutex mu_;
+  std::map<std::string, std::shared_future<tillage::SoilBed>> beds_;
+};
+
+}  // namespace biotill::studies

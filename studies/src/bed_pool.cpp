@@ -1,0 +1,33 @@
+#include "biotill/studies/bed_pool.hpp"
+
+namespace biotill::studies {
+
+tillage::SoilBed BedPool::get(const tillage::BinSpec& spec) {
+  const std::string key = tillage::bed_key(spec);
+  std::shared_future<tillage::SoilBed> f;
+  std::promise<tillage::SoilBed> mine;
+  bool owner = false;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = beds_.find(key);
+    if (it == beds_.end()) {
+      f = mine.get_future().share();
+      beds_.emplace(key, f);
+      owner = true;
+    } else {
+      f = it->second;
+    }
+  }
+  if (owner) {
+    try {
+      mine.set_value(tillage::prepare_bed(spec, dir_));
+    } catch (...) {
+      mine.set_exception(std::current_exception());
+      std::lock_guard<std::mutex> lock(mu_);
+      beds_.erase(key);  // a later job may try again
+    }
+  }
+  return f.get();
+}
+
+}  // namespace biotill::studies
