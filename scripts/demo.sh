@@ -25,6 +25,9 @@ echo
 echo "== both blades tilled in one soil bin"
 bash scripts/demo_till.sh "$BUILD" "$OUT"
 echo
+echo "== the simulation against seed 000's soil-bin measurement"
+bash scripts/demo_diagnose.sh "$BUILD" "$OUT"
+echo
 echo "Results in $OUT/:"
 echo "  overlay_fit.png    photo with the extracted edges and the fitted curves (seed 000 models)"
 echo "  montage.png        the stages side by side (photo, gray, binary, morphology, filled, edges)"
@@ -34,3 +37,4 @@ echo "  fit_*_auto.json/.png              best model by AICc for each edge"
 echo "  extract.json       scale, tip, base, areas, thresholds, warnings"
 echo "  blades/            bionic blade and the IT245 reference (STL + JSON sidecars), blades.png (three views)"
 echo "  till/              both blades tilled in the same bed: summary.json (torque, forces, power, disturbance, mixing, wear), timeseries.csv, PNG plots, vtk/"
+echo "  diagnose/report/   simulation vs seed 000's soil bin: report.md (errors, residuals, candidate causes), CSVs, PNGs"

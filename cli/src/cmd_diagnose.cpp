@@ -55,10 +55,10 @@ studies::CandidateLevels parse_levels(const std::string& text) {
       if (x > 0.5) throw InputError("--levels stone-fraction = " + v + " must be <= 0.5");
       lv.stone_fraction = x;
     } else if (k == "extra-adhesion") lv.extra_adhesion = x;
-    else if (k == "pan-bond") lv.pan_bond_kPa = x;
+    else if (k == "pan-stiffness") lv.pan_stiffness = x;
     else if (k == "rate-beta") lv.rate_beta = x;
     else
-      throw InputError("--levels: '" + k + "' is not a simulated level (stone-fraction, extra-adhesion, pan-bond, rate-beta)");
+      throw InputError("--levels: '" + k + "' is not a simulated level (stone-fraction, extra-adhesion, pan-stiffness, rate-beta)");
   }
   return lv;
 }
@@ -108,8 +108,8 @@ Runner setup(CLI::App& sub) {
                  "Comma-separated candidate causes to test (default all: idle-torque, roller, stones, adhesion, "
                  "plough-pan, strain-rate)");
   sub.add_option("--levels", a->levels,
-                 "Simulated levels, KEY=VALUE,...: stone-fraction (0.3), extra-adhesion (20000 J/m^3), pan-bond (400 "
-                 "kPa), rate-beta (2)");
+                 "Simulated levels, KEY=VALUE,...: stone-fraction (0.3), extra-adhesion (20000 J/m^3), pan-stiffness "
+                 "(4 x seed 001 bonds), rate-beta (2)");
   sub.add_option("--folds", a->folds, "Cross-validation folds (0: leave-one-out up to 12 rows, 10 above)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

@@ -105,10 +105,10 @@ std::vector<CandidateCause> candidate_library(const MeasuredData& data, const Di
       std::vector<double> keep = {mids.front(), mids[mids.size() / 2], mids.back()};
       mids = keep;
     }
-    c.params = {{"pan-depth", "mm", true, 0, mids}, {"pan-bond", "kPa", false, 0, {lv.pan_bond_kPa}}};
+    c.params = {{"pan-depth", "mm", true, 0, mids}, {"pan-stiffness", "x seed 001", false, 0, {lv.pan_stiffness}}};
     c.apply = [](ModelExtensions& e, const std::vector<double>& t) {
       e.pan_depth_mm = t[0];
-      e.pan_bond_kPa = t[1];
+      e.pan_stiffness = t[1];
     };
     // The blade's lowest point stays a particle diameter above the pan: no effect.
     const double clear = 2 * soil_radius_mm;

@@ -40,7 +40,7 @@ const std::vector<DeckKey> kDeckKeys = {
     {"stone-fraction", "-", "extension: volume share of stones (2x soil radius, 2650 kg/m^3), default 0"},
     {"extra-adhesion", "J/m^3", "extension: adhesion energy density added on the blade, default 0"},
     {"pan-depth", "mm", "extension: top of a firmer layer (plough pan) below the surface, default 0 (none)"},
-    {"pan-bond", "kPa", "extension: critical normal stress of the pan's parallel bonds, default 0 (no pan)"},
+    {"pan-stiffness", "x seed 001", "extension: pan bonds = seed 001 Table 2 bond stiffness and strength x this, default 0 (no pan)"},
     {"rate-beta", "-", "extension: strength x (1 + beta ln(v_tip / 1 m/s)) on cohesion and adhesion, default 0"},
 };
 
@@ -189,9 +189,13 @@ ConditionSimulator::ConditionSimulator(DiagnosisDeck deck, const std::vector<Con
       try {
         tillage::plan_rotary(planned, rs);
       } catch (const InputError& e) {
-        throw InputError(fmt::format("condition blade={} rpm={:g} speed={:g} m/s depth={:g} mm blades={}{}: {}",
-                                     c.blade, c.rpm, c.speed, c.depth_mm, c.blades,
-                                     n > 1 ? " (as a roller)" : "", e.what()));
+        if (n > 1) {  // the base model runs one blade: only the roller candidate is lost
+          roller_problems_[c.blade] = fmt::format("a roller of {} at {:g} rpm, {:g} mm does not fit the bin: {}",
+                                                  c.blades, c.rpm, c.depth_mm, e.what());
+          continue;
+        }
+        throw InputError(fmt::format("condition blade={} rpm={:g} speed={:g} m/s depth={:g} mm blades={}: {}", c.blade,
+                                     c.rpm, c.speed, c.depth_mm, c.blades, e.what()));
       }
     }
   }
@@ -264,7 +268,7 @@ ParamMap ConditionSimulator::job_params(const Condition& c, const ModelExtension
                   {"stone_fraction", ext.stone_fraction},
                   {"extra_adhesion", ext.extra_adhesion},
                   {"pan_depth_mm", pan ? ext.pan_depth_mm : 0.0},
-                  {"pan_bond_kPa", pan ? ext.pan_bond_kPa : 0.0},
+                  {"pan_stiffness", pan ? ext.pan_stiffness : 0.0},
                   {"rate_beta", ext.rate_beta}};
 }
 
@@ -283,7 +287,7 @@ ResponseMap ConditionSimulator::run_job(const ParamMap& p) const {
   e.stone_fraction = get("stone_fraction");
   e.extra_adhesion = get("extra_adhesion");
   e.pan_depth_mm = get("pan_depth_mm");
-  e.pan_bond_kPa = get("pan_bond_kPa");
+  e.pan_stiffness = get("pan_stiffness");
   e.rate_beta = get("rate_beta");
   return run(c, e);
 }

@@ -11,6 +11,7 @@
 #include <map>
 #include <numeric>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "biotill/common/error.hpp"
@@ -253,11 +254,21 @@ DiagnosisResult diagnose(const DiagnosisDeck& deck, const MeasuredData& data, co
   const tillage::SoilPreset preset = tillage::soil_preset(deck.soil, tillage::scale_from_name(deck.scale));
   std::vector<CandidateCause> lib =
       candidate_library(data, deck, opt.levels, preset.nominal_radius * deck.radius_scale * 1e3);
+  // The roller acts on the multi-blade rows whose blades can be built as a
+  // roller (blade types that fit the bin); the other rows keep the base run.
   for (auto& c : lib) {
     if (!c.not_applicable.empty() || c.key != "roller") continue;
+    std::string why;
+    std::set<std::string> ok;
     for (const auto& cd : conditions)
-      if (cd.blades > 1)
-        if (const std::string why = sim.roller_problem(cd.blade); !why.empty()) c.not_applicable = why;
+      if (cd.blades > 1) {
+        const std::string w = sim.roller_problem(cd.blade);
+        if (w.empty()) ok.insert(cd.blade);
+        else if (why.empty()) why = "blade '" + cd.blade + "': " + w;
+      }
+    if (ok.empty()) c.not_applicable = why;
+    else if (!why.empty()) R.warnings.push_back("roller candidate: " + why + " (those rows keep the one-blade run)");
+    c.affects = [ok](const Condition& cd, const std::vector<double>&) { return cd.blades > 1 && ok.count(cd.blade) > 0; };
   }
   RunnerOptions ro;
   ro.workers = opt.workers;
@@ -400,7 +411,7 @@ DiagnosisResult diagnose(const DiagnosisDeck& deck, const MeasuredData& data, co
                               R.base_rmse_percent, best.empty() ? "" : "; best " + best);
     else
       R.verdict = fmt::format("a significant discrepancy ({}) that no candidate explains better than noise{}",
-                              R.before.summary, best.empty() ? "" : "; best " + best);
+                              R.before.findings, best.empty() ? "" : "; best " + best);
     if (n < 8)
       R.warnings.push_back(fmt::format("{} conditions: with fewer than 8 no candidate can reach significance after "
                                        "Holm's adjustment (the smallest one-sided sign-flip p is 1/2^n)", n));

@@ -95,15 +95,17 @@ void add_stones(tillage::SoilPreset& p, double fraction) {
   }
 }
 
-std::map<int, int> add_pan(tillage::SoilPreset& p, double depth, double bond_kPa, double bed_depth) {
+std::map<int, int> add_pan(tillage::SoilPreset& p, double depth, double factor, double bed_depth) {
   if (!(depth < bed_depth))
     throw InputError(fmt::format("extension 'pan-depth' = {:g} mm is at or below the bed's floor ({:g} mm deep)",
                                  depth * 1e3, bed_depth * 1e3));
   if (p.bond)
-    throw InputError("extension 'pan-bond': the " + p.name +
+    throw InputError("extension 'pan-stiffness': the " + p.name +
                      " preset has bonded layers of its own; a plough pan on top of them is not supported");
-  // Seed 001 Table 2 bond stiffness; critical shear / normal stress 1.86 / 2.35.
-  p.bond = dem::BondParams{2.4e6, 1.7e6, bond_kPa * 1e3, bond_kPa * 1e3 * (1.86 / 2.35), 1.0};
+  // Seed 001 Table 2 bonds (stiffness 2.4e6 / 1.7e6 N/m^3, critical stress
+  // 2.35e5 / 1.86e5 Pa) times the factor: a stiffer and stronger cementation
+  // with the same extension at failure.
+  p.bond = dem::BondParams{2.4e6 * factor, 1.7e6 * factor, 2.35e5 * factor, 1.86e5 * factor, 1.0};
   std::map<int, int> firm;  // soil material -> its pan copy (bonds form within one material)
   auto firm_of = [&](int m) {
     auto it = firm.find(m);
@@ -148,13 +150,13 @@ std::map<int, int> add_pan(tillage::SoilPreset& p, double depth, double bond_kPa
   }
   p.layers = out;
   p.inclusions.insert(p.inclusions.end(), extra.begin(), extra.end());
-  p.notes.push_back(fmt::format("plough pan below {:.0f} mm: parallel bonds, critical normal stress {:g} kPa",
-                                depth * 1e3, bond_kPa));
+  p.notes.push_back(fmt::format("plough pan below {:.0f} mm: parallel bonds of seed 001 Table 2 x {:g}", depth * 1e3,
+                                factor));
   return firm;
 }
 
 const std::vector<std::string> kKeys = {"idle-torque", "roller",       "stone-fraction", "extra-adhesion",
-                                        "pan-depth",   "pan-bond",     "rate-beta"};
+                                        "pan-depth",   "pan-stiffness",     "rate-beta"};
 
 }  // namespace
 
@@ -172,7 +174,7 @@ std::vector<std::string> ModelExtensions::deck_lines() const {
     v.push_back(fmt::format("extra-adhesion: {:.6g}     # J/m^3 added soil-steel adhesion", extra_adhesion));
   if (has_pan()) {
     v.push_back(fmt::format("pan-depth: {:.6g}          # mm, top of the bonded layer", pan_depth_mm));
-    v.push_back(fmt::format("pan-bond: {:.6g}           # kPa, critical normal stress of its bonds", pan_bond_kPa));
+    v.push_back(fmt::format("pan-stiffness: {:.6g}      # x seed 001 Table 2 bond stiffness and strength", pan_stiffness));
   }
   if (rate_beta != 0) v.push_back(fmt::format("rate-beta: {:.6g}          # strength x (1 + beta ln(v_tip / 1 m/s))", rate_beta));
   return v;
@@ -192,7 +194,7 @@ void set_extension(ModelExtensions& ext, const std::string& key, const std::stri
   else if (key == "stone-fraction") ext.stone_fraction = v;
   else if (key == "extra-adhesion") ext.extra_adhesion = v;
   else if (key == "pan-depth") ext.pan_depth_mm = v;
-  else if (key == "pan-bond") ext.pan_bond_kPa = v;
+  else if (key == "pan-stiffness") ext.pan_stiffness = v;
   else if (key == "rate-beta") ext.rate_beta = v;
   else {
     const std::string near = closest_spelling(key, kKeys);
@@ -207,7 +209,7 @@ void validate(const ModelExtensions& e) {
   check_range("stone-fraction", e.stone_fraction, 0, 0.5, "");
   check_range("extra-adhesion", e.extra_adhesion, 0, 1e6, "J/m^3");
   check_range("pan-depth", e.pan_depth_mm, 0, 1e4, "mm");
-  check_range("pan-bond", e.pan_bond_kPa, 0, 1e5, "kPa");
+  check_range("pan-stiffness", e.pan_stiffness, 0, 1e3, "x seed 001");
   check_range("rate-beta", e.rate_beta, 0, 10, "");
   if (!(e.rate_reference_speed > 0)) throw InputError("extension rate reference speed must be > 0 m/s");
 }
@@ -232,7 +234,7 @@ void apply_run_extensions(tillage::SoilBed& bed, const ModelExtensions& ext, dou
     // The settled bed is kept (same packing, same density): the particles
     // below the pan's top become the bonded pan material.
     const double d = ext.pan_depth_mm * 1e-3;
-    const std::map<int, int> firm = add_pan(p, d, ext.pan_bond_kPa, bed.size.depth);
+    const std::map<int, int> firm = add_pan(p, d, ext.pan_stiffness, bed.size.depth);
     for (auto& q : bed.particles) {
       if (q.material >= p.tool_material - static_cast<int>(firm.size())) continue;  // not a layer material
       const auto it = firm.find(q.material);

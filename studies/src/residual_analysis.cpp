@@ -283,6 +283,7 @@ ResidualAnalysis analyse_residuals(const MeasuredData& data, const std::vector<R
       a.significant = true;
       found += (found.empty() ? "" : "; ") + t.text;
     }
+  a.findings = found;
   a.summary = a.significant ? "the residuals show a significant discrepancy: " + found
                             : fmt::format("no significant structure in the residuals (mean shortfall {}, every Holm-adjusted p >= {:g})",
                                           pct(rm), alpha);

@@ -3,6 +3,7 @@ biotill_add_test(test_studies
   DEPS biotill_studies)
 add_dependencies(test_studies biotill)
 biotill_add_test(test_diagnosis_hidden
-  SOURCES hidden_effects.cpp test_diagnosis_hidden.cpp
+  SOURCES hidden_effects.cpp test_diagnosis_hidden.cpp test_diagnose_cli.cpp
   DEPS biotill_studies fmt::fmt
   LOCK diagnosis_runs)
+add_dependencies(test_diagnosis_hidden biotill)

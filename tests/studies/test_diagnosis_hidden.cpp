@@ -30,6 +30,7 @@ void expect_named(const std::vector<DiagnosisResult>& results, const std::string
   for (std::size_t s = 0; s < results.size(); ++s) {
     const auto& r = results[s];
     SCOPED_TRACE("noise seed " + std::to_string(s + 1) + "\n" + describe(r));
+    std::printf("%s seed %zu: %s\n", key.c_str(), s + 1, r.verdict.c_str());
     ASSERT_EQ(named(r), key);
     EXPECT_GE(r.candidates[r.named].gain, kMargin);
     EXPECT_TRUE(r.before.significant);
@@ -60,7 +61,7 @@ TEST(DiagnoseHidden, MultiBladeInteractionIsNamed) {
 TEST(DiagnoseHidden, PloughPanIsNamedAndConfirmedByFreshRuns) {
   ModelExtensions e;
   e.pan_depth_mm = 85;  // between the 75 and 100 mm rows
-  e.pan_bond_kPa = 300;
+  e.pan_stiffness = 2.5;  // x seed 001 Table 2 bonds; simulated level 4
   const auto results = diagnose_hidden(e, "pan");
   expect_named(results, "plough-pan");
   for (const auto& r : results) EXPECT_DOUBLE_EQ(candidate(r, "plough-pan").theta[0], 87.5);  // top between 75 and 100
@@ -91,6 +92,7 @@ TEST(DiagnoseHidden, StrainRateDependenceIsNamed) {
 TEST(DiagnoseControls, NoHiddenEffectGivesNoSignificantDiscrepancy) {
   for (const auto& r : diagnose_hidden({}, "none")) {
     SCOPED_TRACE(describe(r));
+    std::printf("no effect: %s\n", r.verdict.c_str());
     EXPECT_EQ(named(r), "");
     EXPECT_FALSE(r.before.significant);
     EXPECT_EQ(r.verdict.rfind("no significant discrepancy", 0), 0u);
@@ -101,6 +103,7 @@ TEST(DiagnoseControls, NoHiddenEffectGivesNoSignificantDiscrepancy) {
 TEST(DiagnoseControls, PureNoiseIsNotOverfitted) {
   for (const auto& r : diagnose_hidden({}, "noise", 0.15)) {
     SCOPED_TRACE(describe(r));
+    std::printf("pure noise: %s\n", r.verdict.c_str());
     EXPECT_EQ(named(r), "");
     for (const auto& c : r.candidates)
       if (c.tested) {

@@ -180,11 +180,13 @@ TEST(DiagnoseExtensions, PloughPanBondsTheParticlesBelowItsTop) {
   for (int i = 0; i < 10; ++i) bed.particles.push_back({{0.1, 0.1, 0.005 + 0.015 * i}, 0.008, 0});
   ModelExtensions e;
   e.pan_depth_mm = 80;
-  e.pan_bond_kPa = 300;
+  e.pan_stiffness = 2;
   apply_run_extensions(bed, e, 5.0);
   ASSERT_TRUE(bed.preset.bond.has_value());
-  EXPECT_DOUBLE_EQ(bed.preset.bond->critical_normal_stress, 3e5);
-  EXPECT_NEAR(bed.preset.bond->critical_shear_stress, 3e5 * 1.86 / 2.35, 1e-6);
+  EXPECT_DOUBLE_EQ(bed.preset.bond->normal_stiffness, 4.8e6);
+  EXPECT_DOUBLE_EQ(bed.preset.bond->shear_stiffness, 3.4e6);
+  EXPECT_DOUBLE_EQ(bed.preset.bond->critical_normal_stress, 4.7e5);
+  EXPECT_DOUBLE_EQ(bed.preset.bond->critical_shear_stress, 3.72e5);
   EXPECT_EQ(bed.preset.tool_material, 2);
   ASSERT_EQ(bed.preset.layers.size(), 2u);
   EXPECT_TRUE(bed.preset.layers[1].bonded);
@@ -216,12 +218,12 @@ TEST(DiagnoseExtensions, RateLawAdhesionIdleAndBadValues) {
   EXPECT_DOUBLE_EQ(r.at("draft_N"), 3);
   ModelExtensions x;
   EXPECT_NE(error_of([&] { set_extension(x, "stone-fraction", "0.7"); }).find("outside [0, 0.5]"), std::string::npos);
-  EXPECT_NE(error_of([&] { set_extension(x, "pan-bnd", "3"); }).find("did you mean 'pan-bond'"), std::string::npos);
+  EXPECT_NE(error_of([&] { set_extension(x, "pan-stifness", "3"); }).find("did you mean 'pan-stiffness'"), std::string::npos);
   EXPECT_NE(error_of([&] { set_extension(x, "roller", "maybe"); }).find("not true or false"), std::string::npos);
   tillage::SoilPreset p = tillage::soil_preset("yrd-loam", tillage::Scale::quick);
   ModelExtensions deep;
   deep.pan_depth_mm = 200;
-  deep.pan_bond_kPa = 100;
+  deep.pan_stiffness = 100;
   EXPECT_NE(error_of([&] { apply_bed_extensions(p, deep, 0.15); }).find("at or below the bed's floor"),
             std::string::npos);
 }
@@ -242,11 +244,11 @@ TEST(DiagnoseDeck, KeysDefaultsAndErrors) {
   // The extended deck reads back with the same extensions.
   ModelExtensions e;
   e.pan_depth_mm = 87.5;
-  e.pan_bond_kPa = 250;
+  e.pan_stiffness = 250;
   e.roller = true;
   const DiagnosisDeck back = read_diagnosis_deck(temp_file("d5.yaml", deck_yaml(d, e, "test")));
   EXPECT_DOUBLE_EQ(back.ext.pan_depth_mm, 87.5);
-  EXPECT_DOUBLE_EQ(back.ext.pan_bond_kPa, 250);
+  EXPECT_DOUBLE_EQ(back.ext.pan_stiffness, 250);
   EXPECT_TRUE(back.ext.roller);
   EXPECT_DOUBLE_EQ(back.bin->length, 0.5);
 }

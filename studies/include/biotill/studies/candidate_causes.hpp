@@ -40,7 +40,7 @@ struct CandidateCause {
 struct CandidateLevels {
   double stone_fraction = 0.3;     ///< volume share
   double extra_adhesion = 20000;   ///< J/m^3
-  double pan_bond_kPa = 400;       ///< kPa
+  double pan_stiffness = 4;         ///< x seed 001 Table 2 bonds
   double rate_beta = 2;            ///< -
 };
 

@@ -10,8 +10,8 @@
 //    radius 2x the soil particles, mineral density 2650 kg/m^3, no cohesion;
 //  - soil-steel adhesion: extra adhesion energy density on the blade (J/m^3);
 //  - plough pan: below a depth the soil is a bonded layer (parallel bonds,
-//    seed 001's firm core layer, stiffness of its Table 2) of a given bond
-//    strength (critical normal stress; shear 0.79x as in Table 2);
+//    seed 001's firm core layer): its Table 2 bond stiffness and strength
+//    times a factor;
 //  - strain-rate dependence of soil strength: cohesion and adhesion x
 //    (1 + beta ln(v_tip / v_ref)), v_ref = 1 m/s (the chisel calibration
 //    speed of seed 000, 0.94 m/s), the log-rate law of soil shear strength.
@@ -29,19 +29,19 @@ struct ModelExtensions {
   double stone_fraction = 0;        ///< volume share of stones in the soil solids, [0, 0.5]
   double extra_adhesion = 0;        ///< J/m^3 added to every soil-steel law, >= 0
   double pan_depth_mm = 0;          ///< top of the firmer layer below the surface, mm (0: no pan)
-  double pan_bond_kPa = 0;          ///< critical normal stress of the pan's bonds, kPa (0: no pan)
+  double pan_stiffness = 0;         ///< pan bonds: seed 001 Table 2 stiffness and strength x this (0: no pan)
   double rate_beta = 0;             ///< strength gain per ln of tip speed, >= 0
   double rate_reference_speed = 1;  ///< m/s
 
   bool changes_bed() const { return stone_fraction > 0; }
-  bool has_pan() const { return pan_depth_mm > 0 && pan_bond_kPa > 0; }
+  bool has_pan() const { return pan_depth_mm > 0 && pan_stiffness > 0; }
   bool any() const;
   /// Deck lines ("key: value") of the extensions that are on, for an extended deck.
   std::vector<std::string> deck_lines() const;
 };
 
 /// Deck keys of the extensions (idle-torque, roller, stone-fraction,
-/// extra-adhesion, pan-depth, pan-bond, rate-beta); docs/diagnose.md.
+/// extra-adhesion, pan-depth, pan-stiffness, rate-beta); docs/diagnose.md.
 const std::vector<std::string>& extension_keys();
 /// Sets one extension from a deck key and its text value; InputError naming
 /// the key, the value and the valid range.

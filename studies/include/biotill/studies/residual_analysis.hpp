@@ -51,6 +51,7 @@ struct ResidualAnalysis {
   std::vector<StructureTest> tests;
   bool significant = false;              ///< any p_holm < alpha
   std::string summary;                   ///< one sentence
+  std::string findings;                  ///< the significant tests' texts, "; "-joined ("" when none)
 };
 
 /// Relative residual of one row averaged over its responses: mean of
