@@ -247,6 +247,7 @@ DiagnosisResult diagnose(const DiagnosisDeck& deck, const MeasuredData& data, co
   DiagnosisResult R;
   R.data = data;
   R.deck_text = read_text(deck.source);
+  R.deck_source = deck.source;
   const std::size_t n = data.rows.size();
   std::vector<Condition> conditions;
   for (const auto& r : data.rows) conditions.push_back(r.condition);

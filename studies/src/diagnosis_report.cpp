@@ -244,7 +244,7 @@ std::vector<std::filesystem::path> write_diagnosis(const std::filesystem::path& 
     o << "# Diagnosis: " << d.source.filename().string() << "\n\n```\n" << diagnosis_headline(r) << "\n```\n\n";
     o << fmt::format("Measured data `{}` ({} conditions, responses {}), base deck `{}`. Relative error = "
                      "(simulated − measured) / measured; shortfall = −error.\n\n",
-                     d.source.string(), d.rows.size(), fmt::join(d.responses, ", "), "deck");
+                     d.source.string(), d.rows.size(), fmt::join(d.responses, ", "), r.deck_source.string());
     if (!d.comments.empty()) {
       o << "Provenance (the data file's comments):\n\n";
       for (std::size_t i = 0; i < std::min<std::size_t>(8, d.comments.size()); ++i) o << "> " << d.comments[i] << "\n";

@@ -54,6 +54,7 @@ struct CandidateResult {
 struct DiagnosisResult {
   MeasuredData data;
   std::string deck_text;                 ///< the base deck as read
+  std::filesystem::path deck_source;     ///< its file
   std::vector<ResponseMap> base;         ///< per row
   ResidualAnalysis before;
   double base_rmse_percent = 0;          ///< RMS relative error of the base model
