@@ -12,6 +12,7 @@
 #include "biotill/common/error.hpp"
 #include "biotill/studies/diagnosis.hpp"
 #include "biotill/studies/diagnosis_report.hpp"
+#include "biotill/studies/model_extensions.hpp"
 #include "commands.hpp"
 #include "job_progress.hpp"
 #include "soil_bin_args.hpp"
@@ -51,10 +52,12 @@ studies::CandidateLevels parse_levels(const std::string& text) {
       throw InputError("--levels " + k + ": '" + v + "' is not a number");
     }
     if (!(x > 0)) throw InputError("--levels " + k + " = " + v + " must be > 0");
-    if (k == "stone-fraction") {
-      if (x > 0.5) throw InputError("--levels stone-fraction = " + v + " must be <= 0.5");
-      lv.stone_fraction = x;
-    } else if (k == "extra-adhesion") lv.extra_adhesion = x;
+    // The extension's own range check names the key and its bounds.
+    studies::ModelExtensions probe;
+    if (k == "stone-fraction" || k == "extra-adhesion" || k == "pan-stiffness" || k == "rate-beta")
+      studies::set_extension(probe, k, v);
+    if (k == "stone-fraction") lv.stone_fraction = x;
+    else if (k == "extra-adhesion") lv.extra_adhesion = x;
     else if (k == "pan-stiffness") lv.pan_stiffness = x;
     else if (k == "rate-beta") lv.rate_beta = x;
     else

@@ -29,7 +29,8 @@ double parse_number(const std::string& key, const std::string& text) {
 
 void check_range(const std::string& key, double v, double lo, double hi, const char* unit) {
   if (!(v >= lo && v <= hi))
-    throw InputError(fmt::format("extension '{}' = {:g} {} is outside [{:g}, {:g}]", key, v, unit, lo, hi));
+    throw InputError(fmt::format("extension '{}' = {:g}{} is outside [{:g}, {:g}]", key, v,
+                                 *unit ? std::string(" ") + unit : std::string(), lo, hi));
 }
 
 /// The law in force for a material pair.
