@@ -6,12 +6,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <atomic>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -80,6 +81,30 @@ void JobRunner::store(const Job& job, const ResponseMap& r, double seconds) cons
   write_file_atomic(f, j.dump(1) + "\n");
 }
 
+JobRunner::Plan JobRunner::plan(const std::vector<Job>& jobs) const {
+  Plan p;
+  p.keys.resize(jobs.size());
+  p.builds.assign(jobs.size(), false);
+  std::vector<std::size_t> others;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (opt_.setup.key) {
+      try {
+        p.keys[i] = opt_.setup.key(jobs[i].params);
+      } catch (...) {
+        p.keys[i].clear();  // the job itself raises the error
+      }
+    }
+    const std::string& k = p.keys[i];
+    p.builds[i] = !k.empty() && seen.insert(k).second && !(opt_.setup.ready && opt_.setup.ready(k));
+    (p.builds[i] ? p.order : others).push_back(i);
+  }
+  p.order.insert(p.order.end(), others.begin(), others.end());
+  return p;
+}
+
+std::vector<std::size_t> JobRunner::schedule(const std::vector<Job>& jobs) const { return plan(jobs).order; }
+
 std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
   // Unique keys: the first job with a key computes it, the others copy.
   std::vector<std::size_t> owner(jobs.size());
@@ -96,7 +121,6 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
   pr.total = unique.size();
   const auto t0 = Clock::now();
   std::mutex mu;
-  std::atomic<std::size_t> next{0};
   enum Kind { computed, cached, failed };
   auto report = [&](const Job& job, Kind kind, double seconds) {
     std::lock_guard<std::mutex> lock(mu);
@@ -109,21 +133,44 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
     pr.last = job.name;
     if (opt_.progress) opt_.progress(pr);
   };
+  // Cached results first (cheap), so that only the jobs to compute are scheduled.
+  std::vector<std::size_t> todo;
+  std::vector<Job> todo_jobs;
+  for (const std::size_t i : unique) {
+    ResponseMap r;
+    if (load(jobs[i].params, r)) {
+      result[i] = std::move(r);
+      report(jobs[i], cached, 0);
+    } else {
+      todo.push_back(i);
+      todo_jobs.push_back(jobs[i]);
+    }
+  }
+  const Plan p = plan(todo_jobs);
+  std::vector<std::size_t> queue = p.order;  // positions in todo
+  std::set<std::string> building;            // shared set-ups being built by a running job
+  std::mutex qmu;
+  // The first queued job whose set-up is not being built by another worker;
+  // the first one when every job left waits for one.
+  auto take = [&](std::size_t& q) {
+    std::lock_guard<std::mutex> lock(qmu);
+    if (queue.empty()) return false;
+    auto it = std::find_if(queue.begin(), queue.end(),
+                           [&](std::size_t c) { return p.keys[c].empty() || !building.count(p.keys[c]); });
+    if (it == queue.end()) it = queue.begin();
+    q = *it;
+    queue.erase(it);
+    if (p.builds[q]) building.insert(p.keys[q]);
+    return true;
+  };
   auto worker = [&]() {
-    for (;;) {
-      const std::size_t u = next.fetch_add(1);
-      if (u >= unique.size()) return;
-      const std::size_t i = unique[u];
+    std::size_t q = 0;
+    while (take(q)) {
+      const std::size_t i = todo[q];
       const Job& job = jobs[i];
       try {
-        ResponseMap r;
-        if (load(job.params, r)) {
-          result[i] = std::move(r);
-          report(job, cached, 0);
-          continue;
-        }
         const auto s0 = Clock::now();
-        r = fn_(job.params);
+        ResponseMap r = fn_(job.params);
         const double sec = std::chrono::duration<double>(Clock::now() - s0).count();
         store(job, r, sec);
         result[i] = std::move(r);
@@ -132,9 +179,13 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
         error[i] = std::current_exception();
         report(job, failed, 0);
       }
+      if (p.builds[q]) {
+        std::lock_guard<std::mutex> lock(qmu);
+        building.erase(p.keys[q]);
+      }
     }
   };
-  const int n = std::max(1, std::min<int>(opt_.workers, static_cast<int>(unique.size())));
+  const int n = std::max(1, std::min<int>(opt_.workers, static_cast<int>(todo.size())));
   if (n == 1) {
     worker();
   } else {

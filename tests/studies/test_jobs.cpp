@@ -1,6 +1,7 @@
 // Job runner: disk cache and resume (a second run computes nothing; a
 // deleted result is recomputed alone), identical results on 1 and 2 workers,
 // duplicates computed once, the first failure rethrown after the others ran.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -115,4 +116,38 @@ TEST(StudiesJobs, DuplicatesOnceAndFailuresAfterTheRest) {
   EXPECT_EQ(calls.load(), 6);
   EXPECT_DOUBLE_EQ(res.back().at("y"), 0.1);
   fs::remove_all(dir);
+}
+
+TEST(StudiesJobs, SharedSetupBuildersRunFirstAndResultsDoNotChange) {
+  // Jobs 0..5 on "beds" 0,0,1,1,2,0; bed 2 is ready (cached): the builders are
+  // the first jobs of beds 0 and 1, the rest follow in job order.
+  const std::vector<double> bed{0, 0, 1, 1, 2, 0};
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < bed.size(); ++i)
+    jobs.push_back({"j" + std::to_string(i), {{"bed", bed[i]}, {"x", double(i)}}});
+  std::atomic<int> calls{0};
+  JobFunction fn = [&](const ParamMap& p) {
+    ++calls;
+    return ResponseMap{{"y", 10 * p.at("bed") + p.at("x")}};
+  };
+  RunnerOptions o;
+  o.workers = 2;
+  o.setup.key = [](const ParamMap& p) { return fmt::format("bed{:g}", p.at("bed")); };
+  o.setup.ready = [](const std::string& k) { return k == "bed2"; };
+  JobRunner r("fp", fn, o);
+  EXPECT_EQ(r.schedule(jobs), (std::vector<std::size_t>{0, 2, 1, 3, 4, 5}));
+  const auto a = r.run(jobs);
+  EXPECT_EQ(calls.load(), 6);
+  for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_DOUBLE_EQ(a[i].at("y"), 10 * bed[i] + i);
+  // Without a set-up: job order, the same results.
+  JobRunner plain("fp", fn, {});
+  EXPECT_EQ(plain.schedule(jobs), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(plain.run(jobs), a);
+  // A key function that throws leaves the job to raise its own error.
+  o.setup.key = [](const ParamMap& p) -> std::string {
+    if (p.at("x") == 1) throw InputError("bad");
+    return "k";
+  };
+  JobRunner throwing("fp", fn, o);
+  EXPECT_EQ(throwing.schedule(jobs), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
 }

@@ -32,10 +32,22 @@ struct Progress {
   std::string last;                      ///< name of the job that just finished
 };
 
+/// An expensive set-up that jobs share (chisel: the prepared bed, which only
+/// the soil parameters change). Used only to order the work, never for the
+/// results: the first job of a key that is not ready builds it, so those
+/// jobs are the long ones and run first (longest first), and a worker takes
+/// a job whose set-up another worker is still building only when nothing
+/// else is left (it would wait for it).
+struct SharedSetup {
+  std::function<std::string(const ParamMap&)> key;  ///< "" = none
+  std::function<bool(const std::string&)> ready;    ///< built already (memory or disk); may be empty
+};
+
 struct RunnerOptions {
   int workers = 1;                      ///< worker threads (>= 1)
   std::filesystem::path cache_dir;      ///< empty: no disk cache
   std::function<void(const Progress&)> progress;  ///< called after each job (from worker threads, serialised)
+  SharedSetup setup;                    ///< optional; see SharedSetup
 };
 
 struct RunnerStats {
@@ -54,8 +66,15 @@ class JobRunner {
   /// Runs the jobs (duplicates by key are computed once) and returns their
   /// responses in job order. A job that throws does not stop the others; after
   /// all have finished the error of the first failed job (in job order) is
-  /// rethrown, with the finished ones cached.
+  /// rethrown, with the finished ones cached. Cached results are read
+  /// first; the rest run in schedule() order.
   std::vector<ResponseMap> run(const std::vector<Job>& jobs);
+
+  /// Order in which the jobs (indices into `jobs`, all to be computed) are
+  /// started: first the jobs that build a shared set-up (SharedSetup: the
+  /// first of each key that is not ready), then the others, each group in
+  /// job order. Without a SharedSetup: job order.
+  std::vector<std::size_t> schedule(const std::vector<Job>& jobs) const;
 
   /// The canonical text hashed into the key: fingerprint + "name=%.17g" lines.
   std::string key_text(const ParamMap& params) const;
@@ -68,6 +87,12 @@ class JobRunner {
   const RunnerOptions& options() const { return opt_; }
 
  private:
+  struct Plan {
+    std::vector<std::size_t> order;  ///< indices, start order
+    std::vector<std::string> keys;   ///< shared set-up key per job ("" none)
+    std::vector<bool> builds;        ///< the job builds its set-up
+  };
+  Plan plan(const std::vector<Job>& jobs) const;
   bool load(const ParamMap& params, ResponseMap& out) const;
   void store(const Job& job, const ResponseMap& r, double seconds) const;
   std::string fingerprint_;
