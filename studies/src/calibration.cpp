@@ -58,6 +58,7 @@ bool within_bounds(const VirtualTest& test, const ParamMap& m) {
 }  // namespace
 
 JobRunner make_runner(const VirtualTest& test, RunnerOptions opt) {
+  if (!opt.setup.key) opt.setup = test.setup;
   return JobRunner(test.fingerprint, test.run, std::move(opt));
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <future>
 #include <mutex>
@@ -120,6 +121,15 @@ class BedPool {
     }
     return f.get();
   }
+  /// Prepared (in memory) or in the disk cache: a job on it costs only its run.
+  bool ready(const std::string& key) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      const auto it = beds_.find(key);
+      if (it != beds_.end()) return it->second.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    }
+    return !dir_.empty() && std::filesystem::exists(dir_ / ("bed-" + key + ".bin"));  // prepare_bed's file name
+  }
 
  private:
   std::filesystem::path dir_;
@@ -205,9 +215,11 @@ VirtualTest chisel_test(const ChiselTestOptions& opt) {
                  {"particles", "-", "particles in the bed"}};
   auto pool = std::make_shared<BedPool>(opt.bed_cache);
   const std::uint64_t seed = opt.seed;
-  t.run = [preset, sp, base, cs, pool, seed](const ParamMap& params) {
+  // The bed of a job: the soil-material and soil-soil parameters (changes_bed)
+  // go into its preparation, the soil-steel ones into `run_only`.
+  auto bed_spec = [preset, sp, base, seed](const ParamMap& params,
+                                           std::vector<std::pair<std::string, double>>* run_only) {
     tillage::SoilPreset bed_values = preset;
-    std::vector<std::pair<std::string, double>> run_only;
     for (const auto& [k, v] : params) {
       if (k == kReplicateKey) continue;
       const auto it = std::find_if(sp.begin(), sp.end(), [&](const SoilParameter& s) { return s.info.name == k; });
@@ -216,12 +228,19 @@ VirtualTest chisel_test(const ChiselTestOptions& opt) {
         throw InputError("parameter '" + k + "' does not apply to the " + bed_values.name + " preset");
       }
       if (it->changes_bed) apply_soil_parameter(bed_values, k, v);
-      else run_only.emplace_back(k, v);
+      else if (run_only) run_only->emplace_back(k, v);
     }
     tillage::BinSpec bs = base;
     bs.values = bed_values;
     bs.seed = seed + static_cast<std::uint64_t>(replicate_of(params));
-    tillage::SoilBed bed = pool->get(bs);
+    return bs;
+  };
+  // Jobs on one bed share its preparation (about 40 % of a quick-scale job).
+  t.setup.key = [bed_spec](const ParamMap& params) { return tillage::bed_key(bed_spec(params, nullptr)); };
+  t.setup.ready = [pool](const std::string& key) { return pool->ready(key); };
+  t.run = [bed_spec, cs, pool](const ParamMap& params) {
+    std::vector<std::pair<std::string, double>> run_only;
+    tillage::SoilBed bed = pool->get(bed_spec(params, &run_only));
     for (const auto& [k, v] : run_only) apply_soil_parameter(bed.preset, k, v);
     const tillage::ChiselResult r = tillage::run_chisel(bed, cs);
     return ResponseMap{{"draft_N", r.mean_draft},

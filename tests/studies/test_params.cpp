@@ -131,6 +131,19 @@ TEST(StudiesParams, ChiselTestChecksItsSpecBeforeAnyJob) {
   ChiselTestOptions too_deep = o;
   too_deep.depth = 0.2;
   EXPECT_THROW(chisel_test(too_deep), InputError);
+  // Shared set-up = the bed: soil-steel values and the replicate's seed
+  // decide whether two jobs share one (only the latter and soil values do).
+  ASSERT_TRUE(t.setup.key && t.setup.ready);
+  const ParamMap base{{"yield_strength", 41402}, {"soil_steel_friction", 0.4}, {kReplicateKey, 0}};
+  ParamMap steel = base, soft = base, rep = base;
+  steel["soil_steel_friction"] = 0.6;
+  soft["yield_strength"] = 30000;
+  rep[kReplicateKey] = 1;
+  EXPECT_EQ(t.setup.key(steel), t.setup.key(base));
+  EXPECT_NE(t.setup.key(soft), t.setup.key(base));
+  EXPECT_NE(t.setup.key(rep), t.setup.key(base));
+  EXPECT_FALSE(t.setup.ready(t.setup.key(base)));  // nothing prepared yet
+  EXPECT_THROW(t.setup.key({{"yield_strenght", 1}}), InputError);
 }
 
 TEST(StudiesParams, TrialValuesEnterTheBedKey) {

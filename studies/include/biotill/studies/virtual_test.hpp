@@ -44,6 +44,9 @@ struct VirtualTest {
   /// Thread-safe, single-threaded. Receives the study's parameters and
   /// kReplicateKey; parameters it is not given keep their baseline.
   JobFunction run;
+  /// Optional: the set-up its jobs share (chisel: the prepared bed), for the
+  /// runner's job order (jobs.hpp SharedSetup).
+  SharedSetup setup;
 
   const ParameterInfo* parameter(const std::string& n) const;
   const ResponseInfo* response(const std::string& n) const;
