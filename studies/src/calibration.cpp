@@ -139,7 +139,18 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
   res.test_description = test.description;
   res.target = target;
   res.study = study;
+  RunnerStats last = before;
+  auto last_t = t0;
+  auto stage_done = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    const RunnerStats& st = runner.stats();
+    res.stages.push_back({name, st.computed - last.computed, st.cached - last.cached,
+                          std::chrono::duration<double>(now - last_t).count()});
+    last = st;
+    last_t = now;
+  };
   res.screening = run_screening(test, study, target, runner, opt);
+  stage_done("screening");
   auto finish = [&]() {
     res.jobs.computed = runner.stats().computed - before.computed;
     res.jobs.cached = runner.stats().cached - before.cached;
@@ -211,6 +222,7 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
   if (!A.crossed) res.warnings.push_back("steepest ascent: " + A.stop_reason + "; the CCD is centred on the closest step");
   say(opt, fmt::format("steepest ascent: {}; closest step {} ({:.4g}, {:+.2f} %)", A.stop_reason,
                        A.steps[A.best].step, A.steps[A.best].y, A.steps[A.best].rel_error_percent));
+  stage_done("ascent");
 
   // ---- central composite design ------------------------------------------
   CcdStage& C = res.ccd;
@@ -251,6 +263,7 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
   }
   say(opt, fmt::format("CCD: {} factors, {} runs, alpha = {:.4g}", ks, C.design.runs(), alpha));
   const auto y = run_y(runner, jobs, target);
+  stage_done("ccd");
   C.y = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
   doe::ModelContext ctx;
   ctx.response = target.response;
@@ -301,6 +314,7 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
   V.responses = runner.run({make_job("validation", S.params, 0)}).at(0);
   V.value = response_of(V.responses, target, "validation");
   V.rel_error_percent = rel_error(V.value, target);
+  stage_done("validation");
   say(opt, fmt::format("validation: {} = {:.4g} ({:+.2f} % from {:g})", target.response, V.value,
                        V.rel_error_percent, target.value));
   return finish();

@@ -239,6 +239,10 @@ void write_calibration(const std::filesystem::path& dir, const CalibrationResult
   j["selection_rule"] = S.rule;
   j["jobs"] = {{"computed", r.jobs.computed}, {"cached", r.jobs.cached}, {"compute_seconds", r.jobs.compute_seconds}};
   j["wall_seconds"] = r.wall_seconds;
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& st : r.stages)
+    stages.push_back({{"stage", st.stage}, {"computed", st.computed}, {"cached", st.cached}, {"wall_seconds", st.wall_seconds}});
+  j["stages"] = stages;
   j["warnings"] = r.warnings;
   j["units"] = {{"parameters", "see calibrated.yaml comments"}, {"relative_error_percent", "%"}, {"seconds", "s"}};
   if (!full) {
@@ -350,6 +354,10 @@ void write_calibration(const std::filesystem::path& dir, const CalibrationResult
   md += row({"relative error", fmt::format("{:+.2f} %", r.validation.rel_error_percent)});
   for (const auto& [k, v] : r.validation.responses)
     if (k != resp) md += row({k, g(v)});
+  md += "\n## Jobs\n\n" + table_head({"stage", "computed", "cached", "wall (s)"});
+  for (const auto& st : r.stages)
+    md += row({st.stage, std::to_string(st.computed), std::to_string(st.cached), fmt::format("{:.1f}", st.wall_seconds)});
+  md += row({"total", std::to_string(r.jobs.computed), std::to_string(r.jobs.cached), fmt::format("{:.1f}", r.wall_seconds)});
   write_file_atomic(stage.path("report.md"), md);
   write_file_atomic(stage.path("calibrated.yaml"), calibrated_yaml(r, test));
 

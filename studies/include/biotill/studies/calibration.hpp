@@ -96,6 +96,13 @@ struct ValidationStage {
   double value = 0, rel_error_percent = 0;  ///< (value - target) / target
 };
 
+/// Jobs and wall time of one stage (for the report and benchmarks).
+struct StageStats {
+  std::string stage;                    ///< screening, ascent, ccd, validation
+  std::size_t computed = 0, cached = 0;
+  double wall_seconds = 0;
+};
+
 struct CalibrationResult {
   std::string test, test_description;
   Target target;
@@ -106,6 +113,7 @@ struct CalibrationResult {
   SolutionStage solution;
   ValidationStage validation;
   RunnerStats jobs;
+  std::vector<StageStats> stages;   ///< in pipeline order
   double wall_seconds = 0;
   std::vector<std::string> warnings;
 };
