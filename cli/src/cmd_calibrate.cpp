@@ -22,8 +22,10 @@ namespace {
 struct CalibrateArgs {
   std::string test = "chisel", target, params, soil = "yrd-loam", scale = "quick", bin, cache, bed_cache, out;
   double depth_mm = 220, speed = 0.94, noise = 3.0;
-  int workers = 1, max_factors = 5, centre = 5, ascent_steps = 10;
-  double ascent_step = 0.5, alpha = 0.05;
+  // Study defaults from the library (one place): docs/studies.md "Pipeline".
+  int workers = 1, max_factors = studies::CalibrationOptions{}.max_factors,
+      centre = studies::CalibrationOptions{}.ccd_centre, ascent_steps = studies::CalibrationOptions{}.ascent_max_steps;
+  double ascent_step = studies::CalibrationOptions{}.ascent_step, alpha = studies::CalibrationOptions{}.alpha;
   std::uint64_t seed = 1;
   double entry_mm = 0, steady_mm = 0;
   bool no_cache = false, screening_only = false;
@@ -130,14 +132,14 @@ Runner setup(CLI::App& sub) {
   sub.add_option("--bed-cache", a->bed_cache, "chisel: folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   sub.add_flag("--no-cache", a->no_cache, "Neither read nor write job results or beds");
   sub.add_option("--alpha", a->alpha, "Significance level of the screening t test")->capture_default_str();
-  sub.add_option("--max-factors", a->max_factors, "Most significant factors carried into ascent and CCD")
+  sub.add_option("--max-factors", a->max_factors, "Most significant factors carried into ascent and CCD (seed 000: 5; 5 factors = a 47-run CCD)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub.add_option("--ascent-step", a->ascent_step, "Reference factor's step, coded units (screening half-ranges)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub.add_option("--ascent-steps", a->ascent_steps, "Most ascent steps")->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--centre", a->centre, "CCD centre replicates (seed 000: 5)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub.add_option("--centre", a->centre, "CCD centre replicates (seed 000: 5; each a new bed for the chisel)")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub.add_option("--out", a->out, "Output folder: report.md, CSVs, PNGs, calibrated.yaml, summary.json");
   return [a]() { return run(*a); };
 }

@@ -55,6 +55,15 @@ bool within_bounds(const VirtualTest& test, const ParamMap& m) {
   return true;
 }
 
+/// Equal keys and values equal to 1e-12 relative (of the value or, at 0, absolute).
+bool same_settings(const ParamMap& a, const ParamMap& b) {
+  if (a.size() != b.size()) return false;
+  for (auto i = a.begin(), j = b.begin(); i != a.end(); ++i, ++j)
+    if (i->first != j->first || std::fabs(i->second - j->second) > 1e-12 * std::max(1.0, std::fabs(i->second)))
+      return false;
+  return true;
+}
+
 }  // namespace
 
 JobRunner make_runner(const VirtualTest& test, RunnerOptions opt) {
@@ -257,6 +266,12 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
     }
     // Centre replicates differ in their seed (a new bed, new noise): the pure error.
     const int rep = at_centre ? centre_rep++ : 0;
+    // A run that is an ascent step up to rounding (the centre; the corners
+    // at the increments' signs are the steps before and after) takes the
+    // step's exact values, so that its job comes from the cache.
+    if (rep == 0)
+      for (const auto& st : A.steps)
+        if (same_settings(st.settings, m)) m = st.settings;
     C.settings.push_back(m);
     C.replicate.push_back(rep);
     jobs.push_back(make_job(fmt::format("ccd-{:02d}", r + 1), m, rep));

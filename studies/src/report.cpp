@@ -206,17 +206,19 @@ void write_calibration(const std::filesystem::path& dir, const CalibrationResult
   // Table 5: effects.
   md += "\n## 3. Effects on " + resp + " (Table 5)\n\n";
   md += table_head({"parameter", "effect", "sum of squares", "contribution %", "t", "p", "rank", "significant"});
-  csv = "symbol,parameter,dummy,effect,ss,contribution_percent,t,p,rank,significant\n";
+  csv = "symbol,parameter,dummy,effect,ss,contribution_percent,t,p,rank,significant,carried\n";
   for (std::size_t j = 0; j < S.screening.effects.size(); ++j) {
     const auto& e = S.screening.effects[j];
     const bool dummy = e.dummy;
-    const bool sig = !dummy && std::find(S.significant.begin(), S.significant.end(), int(j)) != S.significant.end();
+    // carried: into ascent and CCD; significant but not carried: beyond --max-factors.
+    const bool carried = !dummy && std::find(S.significant.begin(), S.significant.end(), int(j)) != S.significant.end();
+    const bool sig = carried || (!dummy && S.screening.se_effect > 0 && std::fabs(e.t) > S.screening.t_limit);
     const std::string label = dummy ? e.name : P[j].symbol + " " + P[j].name;
     md += row({label, g(e.effect), g(e.ss), g(e.contribution, 4), g(e.t, 4), pvalue(e.p),
-               dummy ? "" : std::to_string(e.rank), sig ? "yes" : ""});
+               dummy ? "" : std::to_string(e.rank), carried ? "yes" : sig ? "yes, held (--max-factors)" : ""});
     csv += csv_line({dummy ? e.name : P[j].symbol, dummy ? "" : P[j].name, dummy ? "1" : "0", g(e.effect, 9),
                      g(e.ss, 9), g(e.contribution, 9), g(e.t, 9), g(e.p, 9), dummy ? "" : std::to_string(e.rank),
-                     sig ? "1" : "0"});
+                     sig ? "1" : "0", carried ? "1" : "0"});
   }
   write_file_atomic(stage.path("effects.csv"), csv);
   md += fmt::format("\nError from the dummies: MS = {}, df = {:g}, SE(effect) = {}; t limit {}, Bonferroni limit {}. "

@@ -52,8 +52,18 @@ TEST(StudiesCalibrateCli, AnalyticRunWritesOutputsAndResumesFromCache) {
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_LT(std::fabs(j["validation"]["relative_error_percent"].get<double>()), 2.0);
   const int computed = j["jobs"]["computed"].get<int>() + j["jobs"]["cached"].get<int>();
-  EXPECT_GE(computed, 12 + 2 + 46);
+  EXPECT_GE(computed, 12 + 2 + 16);  // PB, ascent (>= 2 steps), CCD 17 less the reused centre
   EXPECT_NE(slurp(out / "report.md").find("Table 5"), std::string::npos);
+  ASSERT_EQ(j["stages"].size(), 4u);
+  EXPECT_EQ(j["stages"][1]["stage"], "ascent");
+  EXPECT_EQ(j["stages"][3]["computed"].get<int>(), 1);  // the validation run
+  EXPECT_EQ(j["stages"][2]["cached"].get<int>(), 3);    // CCD centre and two corners = ascent steps 1, 0, 2
+  // X1 (effect 116 N) is significant but the fourth: held, not carried (--max-factors 3).
+  const std::string effects = slurp(out / "effects.csv");
+  const auto x1 = effects.find("\nX1,");
+  ASSERT_NE(x1, std::string::npos);
+  EXPECT_EQ(effects.substr(effects.find('\n', x1 + 1) - 4, 4), ",1,0");
+  EXPECT_NE(slurp(out / "report.md").find("yes, held (--max-factors)"), std::string::npos);
   r = run_cli(args);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j2 = nlohmann::json::parse(slurp(out / "summary.json"));

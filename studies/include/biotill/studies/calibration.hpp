@@ -33,10 +33,12 @@ namespace biotill::studies {
 
 struct CalibrationOptions {
   double alpha = 0.05;            ///< significance level of the screening t test
-  int max_factors = 5;            ///< significant factors carried on (largest |t| first)
+  /// Significant factors carried on (largest |effect| first). 3, not seed
+  /// 000's 5: a 3-factor CCD is 17 runs instead of 47 (docs/studies.md).
+  int max_factors = 3;
   double ascent_step = 0.5;       ///< coded units (screening half-ranges) of the reference factor per step
   int ascent_max_steps = 10;
-  int ccd_centre = 5;             ///< centre replicates (seed 000: 5)
+  int ccd_centre = 3;             ///< centre replicates (seed 000: 5; 3 = 2 df of pure error)
   doe::AlphaKind ccd_alpha = doe::AlphaKind::Orthogonal;  ///< seed 000: alpha = 1.84 for k = 5
   double min_half_range_fraction = 0.1;  ///< CCD half-range >= this x screening half-range
   bool reduce = true;             ///< backward elimination of the quadratic model
