@@ -1,5 +1,7 @@
 #include "biotill/studies/bed_pool.hpp"
 
+#include <chrono>
+
 namespace biotill::studies {
 
 tillage::SoilBed BedPool::get(const tillage::BinSpec& spec) {
@@ -28,6 +30,15 @@ tillage::SoilBed BedPool::get(const tillage::BinSpec& spec) {
     }
   }
   return f.get();
+}
+
+bool BedPool::ready(const std::string& key) {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    const auto it = beds_.find(key);
+    if (it != beds_.end()) return it->second.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  }
+  return !dir_.empty() && std::filesystem::exists(dir_ / ("bed-" + key + ".bin"));  // prepare_bed's file name
 }
 
 }  // namespace biotill::studies

@@ -55,9 +55,19 @@ bool within_bounds(const VirtualTest& test, const ParamMap& m) {
   return true;
 }
 
+/// Equal keys and values equal to 1e-12 relative (of the value or, at 0, absolute).
+bool same_settings(const ParamMap& a, const ParamMap& b) {
+  if (a.size() != b.size()) return false;
+  for (auto i = a.begin(), j = b.begin(); i != a.end(); ++i, ++j)
+    if (i->first != j->first || std::fabs(i->second - j->second) > 1e-12 * std::max(1.0, std::fabs(i->second)))
+      return false;
+  return true;
+}
+
 }  // namespace
 
 JobRunner make_runner(const VirtualTest& test, RunnerOptions opt) {
+  if (!opt.setup.key) opt.setup = test.setup;
   return JobRunner(test.fingerprint, test.run, std::move(opt));
 }
 
@@ -138,7 +148,18 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
   res.test_description = test.description;
   res.target = target;
   res.study = study;
+  RunnerStats last = before;
+  auto last_t = t0;
+  auto stage_done = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    const RunnerStats& st = runner.stats();
+    res.stages.push_back({name, st.computed - last.computed, st.cached - last.cached,
+                          std::chrono::duration<double>(now - last_t).count()});
+    last = st;
+    last_t = now;
+  };
   res.screening = run_screening(test, study, target, runner, opt);
+  stage_done("screening");
   auto finish = [&]() {
     res.jobs.computed = runner.stats().computed - before.computed;
     res.jobs.cached = runner.stats().cached - before.cached;
@@ -210,6 +231,7 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
   if (!A.crossed) res.warnings.push_back("steepest ascent: " + A.stop_reason + "; the CCD is centred on the closest step");
   say(opt, fmt::format("steepest ascent: {}; closest step {} ({:.4g}, {:+.2f} %)", A.stop_reason,
                        A.steps[A.best].step, A.steps[A.best].y, A.steps[A.best].rel_error_percent));
+  stage_done("ascent");
 
   // ---- central composite design ------------------------------------------
   CcdStage& C = res.ccd;
@@ -244,12 +266,19 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
     }
     // Centre replicates differ in their seed (a new bed, new noise): the pure error.
     const int rep = at_centre ? centre_rep++ : 0;
+    // A run that is an ascent step up to rounding (the centre; the corners
+    // at the increments' signs are the steps before and after) takes the
+    // step's exact values, so that its job comes from the cache.
+    if (rep == 0)
+      for (const auto& st : A.steps)
+        if (same_settings(st.settings, m)) m = st.settings;
     C.settings.push_back(m);
     C.replicate.push_back(rep);
     jobs.push_back(make_job(fmt::format("ccd-{:02d}", r + 1), m, rep));
   }
   say(opt, fmt::format("CCD: {} factors, {} runs, alpha = {:.4g}", ks, C.design.runs(), alpha));
   const auto y = run_y(runner, jobs, target);
+  stage_done("ccd");
   C.y = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
   doe::ModelContext ctx;
   ctx.response = target.response;
@@ -300,6 +329,7 @@ CalibrationResult calibrate(const VirtualTest& test, const StudyParams& study, c
   V.responses = runner.run({make_job("validation", S.params, 0)}).at(0);
   V.value = response_of(V.responses, target, "validation");
   V.rel_error_percent = rel_error(V.value, target);
+  stage_done("validation");
   say(opt, fmt::format("validation: {} = {:.4g} ({:+.2f} % from {:g})", target.response, V.value,
                        V.rel_error_percent, target.value));
   return finish();

@@ -16,6 +16,8 @@ class BedPool {
   explicit BedPool(std::filesystem::path dir) : dir_(std::move(dir)) {}
   /// The bed of `spec`, prepared once; a failed preparation may be retried.
   tillage::SoilBed get(const tillage::BinSpec& spec);
+  /// Prepared (in memory) or in the disk cache: a job on it costs only its run.
+  bool ready(const std::string& key);
 
  private:
   std::filesystem::path dir_;
