@@ -29,7 +29,7 @@ const std::vector<DeckKey> kDeckKeys = {
     {"radius-scale", "-", "extra factor on the particle radius (tiny test beds), default 1"},
     {"seed", "-", "seed of the bed's particle insertion, default 1"},
     {"steady-revolutions", "-", "revolutions averaged after the first bite, default 1"},
-    {"wall-slots", "-", "simultaneous wall contacts per particle (1..32), default 16"},
+    {"wall-slots", "-", "simultaneous wall contacts per particle (1..32), default 32"},
     {"roller-layout", "-", "placements of a simulated roller: seed000 (1 blade per flange, 80 mm) or seed002"},
     {"rpm", "rev/min", "shaft speed of rows without an rpm column, default 240"},
     {"speed", "m/s", "forward speed of rows without a speed_m_s column, default 0.5"},
@@ -289,7 +289,19 @@ ResponseMap ConditionSimulator::run_job(const ParamMap& p) const {
   e.pan_depth_mm = get("pan_depth_mm");
   e.pan_stiffness = get("pan_stiffness");
   e.rate_beta = get("rate_beta");
-  return run(c, e);
+  const auto where = [&] {
+    std::string x;
+    for (const auto& l : e.deck_lines()) x += ", " + l.substr(0, l.find("  "));
+    return fmt::format("run blade={} rpm={:g} speed={:g} m/s depth={:g} mm blades={}{}: ", c.blade, c.rpm, c.speed,
+                       c.depth_mm, c.blades, x);
+  };
+  try {
+    return run(c, e);
+  } catch (const InputError& ex) {
+    throw InputError(where() + ex.what());
+  } catch (const NumericalError& ex) {
+    throw NumericalError(where() + ex.what());
+  }
 }
 
 ResponseMap ConditionSimulator::run(const Condition& c, const ModelExtensions& ext) const {

@@ -32,7 +32,7 @@ struct DiagnosisDeck {
   double radius_scale = 1.0;            ///< extra factor on the particle radius (tiny test beds)
   std::uint64_t seed = 1;               ///< bed seed
   int steady_revolutions = 1;
-  int wall_slots = 16;
+  int wall_slots = 32;                  ///< the bionic blades' finely sampled edges need more than 16
   std::string roller_layout = "seed000";  ///< blade placements when the roller is simulated
   double rpm = 240, speed = 0.5, depth_mm = 100;  ///< defaults of absent factor columns
   int blades = 1;
