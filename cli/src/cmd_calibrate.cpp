@@ -30,6 +30,9 @@ struct CalibrateArgs {
   std::uint64_t seed = 1;
   double entry_mm = 0, steady_mm = 0;
   bool no_cache = false, screening_only = false;
+  std::string blade = "it245";
+  double rpm = 240;
+  bool depth_given = false, speed_given = false;
 };
 
 int run(const CalibrateArgs& a) {
@@ -46,6 +49,19 @@ int run(const CalibrateArgs& a) {
     o.seed = a.seed;
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
     test = studies::chisel_test(o);
+  } else if (a.test == "rotary") {
+    studies::RotaryTestOptions o;
+    o.soil = a.soil;
+    o.scale = a.scale;
+    if (!a.bin.empty()) o.bin = parse_bin_mm(a.bin);
+    o.blade = a.blade;
+    o.rpm = a.rpm;
+    // --depth/--speed default to the chisel's; a rotary run takes seed 000's baseline unless given.
+    o.depth = (a.depth_given ? a.depth_mm : 100.0) * 1e-3;
+    o.speed = a.speed_given ? a.speed : 0.5;
+    o.seed = a.seed;
+    o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
+    test = studies::rotary_test(o);
   } else if (a.test == "analytic") {
     test = studies::analytic_test(a.noise, a.seed);
   } else {
@@ -96,7 +112,9 @@ int run(const CalibrateArgs& a) {
 
 Runner setup(CLI::App& sub) {
   auto a = std::make_shared<CalibrateArgs>();
-  sub.add_option("--test", a->test, "Virtual test: chisel (draft in a soil bin) or analytic (known function, for checks)")
+  sub.add_option("--test", a->test,
+                 "Virtual test: chisel (draft in a soil bin), rotary (one blade's torque, power, forces) or analytic "
+                 "(known function, for checks)")
       ->capture_default_str();
   sub.add_option("--target", a->target, "RESPONSE=VALUE to hit, e.g. draft_N=712 (unit in the response name)");
   sub.add_option("--params", a->params, "YAML file of the parameters and their screening levels (docs/studies.md)");
@@ -104,8 +122,10 @@ Runner setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--scale", a->scale, "chisel: quick (16 mm particles) or paper")->capture_default_str();
   sub.add_option("--bin", a->bin, "chisel: bin LENGTHxWIDTHxDEPTH in mm (default: quick 1000x300x250)");
-  sub.add_option("--depth", a->depth_mm, "chisel: working depth, mm")->capture_default_str();
-  sub.add_option("--speed", a->speed, "chisel: travel speed, m/s")->capture_default_str();
+  sub.add_option("--depth", a->depth_mm, "chisel/rotary: working depth, mm (rotary default 100)")->capture_default_str();
+  sub.add_option("--speed", a->speed, "chisel/rotary: travel speed, m/s (rotary default 0.5)")->capture_default_str();
+  sub.add_option("--blade", a->blade, "rotary: blade type (it245, ...) or mesh file (mm)")->capture_default_str();
+  sub.add_option("--rpm", a->rpm, "rotary: shaft speed, rev/min")->capture_default_str()->check(CLI::PositiveNumber);
   sub.add_option("--entry", a->entry_mm, "chisel: start of the steady window, mm of travel (0 = 0.25 x bin length)")
       ->capture_default_str();
   sub.add_option("--steady", a->steady_mm, "chisel: length of the steady window, mm (0 = 0.4 x bin length)")
@@ -130,7 +150,12 @@ Runner setup(CLI::App& sub) {
   sub.add_option("--ascent-steps", a->ascent_steps, "Most ascent steps")->capture_default_str()->check(CLI::PositiveNumber);
   sub.add_option("--centre", a->centre, "CCD centre replicates (seed 000: 5; each a new bed for the chisel)")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub.add_option("--out", a->out, "Output folder: report.md, CSVs, PNGs, calibrated.yaml, summary.json");
-  return [a]() { return run(*a); };
+  CLI::App* app = &sub;
+  return [a, app]() {
+    a->depth_given = app->get_option("--depth")->count() > 0;
+    a->speed_given = app->get_option("--speed")->count() > 0;
+    return run(*a);
+  };
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <future>
 #include <mutex>
 
@@ -16,6 +17,7 @@
 #include "biotill/studies/soil_parameters.hpp"
 #include "biotill/studies/virtual_test.hpp"
 #include "biotill/tillage/chisel.hpp"
+#include "biotill/tillage/rotary.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 
 namespace biotill::studies {
@@ -96,6 +98,31 @@ int replicate_of(const ParamMap& params) {
   return it == params.end() ? 0 : static_cast<int>(std::lround(it->second));
 }
 
+/// The bed of a job: the soil-material and soil-soil parameters (changes_bed)
+/// go into its preparation, the soil-steel ones into `run_only`.
+using BedSpecFn =
+    std::function<tillage::BinSpec(const ParamMap&, std::vector<std::pair<std::string, double>>*)>;
+BedSpecFn job_bed_spec(const tillage::SoilPreset& preset, const std::vector<SoilParameter>& sp,
+                       const tillage::BinSpec& base, std::uint64_t seed) {
+  return [preset, sp, base, seed](const ParamMap& params, std::vector<std::pair<std::string, double>>* run_only) {
+    tillage::SoilPreset bed_values = preset;
+    for (const auto& [k, v] : params) {
+      if (k == kReplicateKey) continue;
+      const auto it = std::find_if(sp.begin(), sp.end(), [&](const SoilParameter& s) { return s.info.name == k; });
+      if (it == sp.end()) {
+        apply_soil_parameter(bed_values, k, v);  // throws the unknown-name message
+        throw InputError("parameter '" + k + "' does not apply to the " + bed_values.name + " preset");
+      }
+      if (it->changes_bed) apply_soil_parameter(bed_values, k, v);
+      else if (run_only) run_only->emplace_back(k, v);
+    }
+    tillage::BinSpec bs = base;
+    bs.values = bed_values;
+    bs.seed = seed + static_cast<std::uint64_t>(replicate_of(params));
+    return bs;
+  };
+}
+
 }  // namespace
 
 double analytic_draft_truth(const ParamMap& params) {
@@ -169,26 +196,7 @@ VirtualTest chisel_test(const ChiselTestOptions& opt) {
                  {"particles", "-", "particles in the bed"}};
   auto pool = std::make_shared<BedPool>(opt.bed_cache);
   const std::uint64_t seed = opt.seed;
-  // The bed of a job: the soil-material and soil-soil parameters (changes_bed)
-  // go into its preparation, the soil-steel ones into `run_only`.
-  auto bed_spec = [preset, sp, base, seed](const ParamMap& params,
-                                           std::vector<std::pair<std::string, double>>* run_only) {
-    tillage::SoilPreset bed_values = preset;
-    for (const auto& [k, v] : params) {
-      if (k == kReplicateKey) continue;
-      const auto it = std::find_if(sp.begin(), sp.end(), [&](const SoilParameter& s) { return s.info.name == k; });
-      if (it == sp.end()) {
-        apply_soil_parameter(bed_values, k, v);  // throws the unknown-name message
-        throw InputError("parameter '" + k + "' does not apply to the " + bed_values.name + " preset");
-      }
-      if (it->changes_bed) apply_soil_parameter(bed_values, k, v);
-      else if (run_only) run_only->emplace_back(k, v);
-    }
-    tillage::BinSpec bs = base;
-    bs.values = bed_values;
-    bs.seed = seed + static_cast<std::uint64_t>(replicate_of(params));
-    return bs;
-  };
+  const BedSpecFn bed_spec = job_bed_spec(preset, sp, base, seed);
   // Jobs on one bed share its preparation (about 40 % of a quick-scale job).
   t.setup.key = [bed_spec](const ParamMap& params) { return tillage::bed_key(bed_spec(params, nullptr)); };
   t.setup.ready = [pool](const std::string& key) { return pool->ready(key); };
@@ -208,13 +216,76 @@ VirtualTest chisel_test(const ChiselTestOptions& opt) {
   return t;
 }
 
-std::vector<std::string> virtual_test_names() { return {"chisel", "analytic"}; }
+VirtualTest rotary_test(const RotaryTestOptions& opt) {
+  const tillage::SoilPreset preset = tillage::soil_preset(opt.soil, tillage::scale_from_name(opt.scale));
+  const std::vector<SoilParameter> sp = soil_parameters(preset);
+  tillage::BinSpec base;
+  base.preset = opt.soil;
+  base.scale = preset.scale;
+  base.size = opt.bin ? *opt.bin : preset.bin;
+  base.seed = opt.seed;
+  base.threads = 1;
+  tillage::RotarySpec rs;
+  const bool file = std::filesystem::exists(opt.blade);
+  rs.blade_mm = tillage::blade_mesh(opt.blade, file ? std::vector<std::string>{} : tillage::dem_blade_settings());
+  rs.blade_name = opt.blade;
+  rs.rpm = opt.rpm;
+  rs.speed = opt.speed;
+  rs.depth = opt.depth;
+  rs.wall_slots = opt.wall_slots;
+  rs.threads = 1;
+  tillage::plan_rotary(tillage::planned_bed(base), rs);  // input errors before any job runs
+
+  VirtualTest t;
+  t.name = "rotary";
+  std::uint64_t mesh_hash = 0;
+  {
+    std::string m;
+    for (const auto& v : rs.blade_mm.vertices) m += fmt::format("{:.9g},{:.9g},{:.9g};", v[0], v[1], v[2]);
+    mesh_hash = tillage::detail::fnv1a(m);
+  }
+  t.fingerprint = fmt::format("rotary v1 soil={} scale={} bed={} blade={} mesh={:x} rpm={:.17g} speed={:.17g} "
+                              "depth={:.17g} slots={} steady={}",
+                              opt.soil, opt.scale, tillage::bed_key(base), opt.blade, mesh_hash, rs.rpm, rs.speed,
+                              rs.depth, rs.wall_slots, rs.steady_revolutions);
+  t.description = fmt::format("rotary tillage, {} blade, {} ({}), bin {:.0f} x {:.0f} x {:.0f} mm, {:g} rpm, {:g} m/s, "
+                              "{:.0f} mm",
+                              opt.blade, opt.soil, opt.scale, base.size->length * 1e3, base.size->width * 1e3,
+                              base.size->depth * 1e3, rs.rpm, rs.speed, rs.depth * 1e3);
+  for (const auto& s : sp) t.parameters.push_back(s.info);
+  t.responses = {{"torque_Nm", "N m", "mean drive torque over the steady window"},
+                 {"peak_torque_Nm", "N m", "largest drive torque sample in the window"},
+                 {"power_kW", "kW", "mean shaft power"},
+                 {"draft_N", "N", "mean soil force against travel"},
+                 {"vertical_N", "N", "mean vertical soil force on the blade"},
+                 {"particles", "-", "particles in the bed"}};
+  auto pool = std::make_shared<BedPool>(opt.bed_cache);
+  const BedSpecFn bed_spec = job_bed_spec(preset, sp, base, opt.seed);
+  t.setup.key = [bed_spec](const ParamMap& params) { return tillage::bed_key(bed_spec(params, nullptr)); };
+  t.setup.ready = [pool](const std::string& key) { return pool->ready(key); };
+  t.run = [bed_spec, rs, pool](const ParamMap& params) {
+    std::vector<std::pair<std::string, double>> run_only;
+    tillage::SoilBed bed = pool->get(bed_spec(params, &run_only));
+    for (const auto& [k, v] : run_only) apply_soil_parameter(bed.preset, k, v);
+    const tillage::RotaryResult r = tillage::run_rotary(bed, rs);
+    return ResponseMap{{"torque_Nm", r.mean_drive_torque},
+                       {"peak_torque_Nm", r.peak_drive_torque},
+                       {"power_kW", r.mean_power * 1e-3},
+                       {"draft_N", -r.mean_fx},
+                       {"vertical_N", r.mean_fz},
+                       {"particles", static_cast<double>(r.particles)}};
+  };
+  return t;
+}
+
+std::vector<std::string> virtual_test_names() { return {"chisel", "rotary", "analytic"}; }
 
 VirtualTest make_virtual_test(const std::string& name, const ChiselTestOptions& chisel) {
   if (name == "analytic") return analytic_test();
   if (name == "chisel") return chisel_test(chisel);
+  if (name == "rotary") return rotary_test({});
   const std::string near = closest_spelling(name, virtual_test_names());
-  throw InputError(fmt::format("--test '{}' is not a virtual test (valid: chisel, analytic){}", name,
+  throw InputError(fmt::format("--test '{}' is not a virtual test (valid: chisel, rotary, analytic){}", name,
                                near.empty() ? "" : "; did you mean '" + near + "'?"));
 }
 

@@ -79,7 +79,27 @@ struct ChiselTestOptions {
 /// draft_trend_N_m, bulk_density_kg_m3, particles.
 VirtualTest chisel_test(const ChiselTestOptions& opt);
 
-/// By name: "analytic" or "chisel"; InputError naming the valid tests.
+struct RotaryTestOptions {
+  std::string soil = "yrd-loam";
+  std::string scale = "quick";
+  std::optional<tillage::BinSize> bin;  ///< m; empty = the preset's bin at the scale
+  std::string blade = "it245";  ///< blade type of blades/ or a mesh file (mm)
+  double rpm = 240;             ///< rev/min
+  double speed = 0.5;           ///< m/s
+  double depth = 0.1;           ///< m
+  int wall_slots = 32;
+  std::uint64_t seed = 1;       ///< bed seed of replicate 0 (replicate r uses seed + r)
+  std::filesystem::path bed_cache;
+};
+
+/// Rotary tillage test (`rotary`): one blade (tillage/rotary.hpp) in a
+/// prepared bed whose DEM values are the job's parameters, as the chisel
+/// test. Responses torque_Nm (mean drive torque over the steady window),
+/// peak_torque_Nm, power_kW, draft_N (soil force against travel),
+/// vertical_N, particles: any of them can be a calibration target.
+VirtualTest rotary_test(const RotaryTestOptions& opt);
+
+/// By name: "analytic", "chisel" or "rotary"; InputError naming the valid tests.
 VirtualTest make_virtual_test(const std::string& name, const ChiselTestOptions& chisel = {});
 std::vector<std::string> virtual_test_names();
 
