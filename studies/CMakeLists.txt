@@ -7,6 +7,7 @@ biotill_add_library(studies
     src/jobs.cpp
     src/soil_parameters.cpp
     src/virtual_tests.cpp
+    src/sample_virtual_tests.cpp
     src/params_file.cpp
     src/calibration.cpp
     src/report.cpp

@@ -62,6 +62,8 @@ int run(const CalibrateArgs& a) {
     o.seed = a.seed;
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
     test = studies::rotary_test(o);
+  } else if (a.test == "repose" || a.test == "shear" || a.test == "slide") {
+    test = studies::calibration_sample_test(a.test, a.soil, a.scale, a.seed);
   } else if (a.test == "analytic") {
     test = studies::analytic_test(a.noise, a.seed);
   } else {
@@ -113,8 +115,8 @@ int run(const CalibrateArgs& a) {
 Runner setup(CLI::App& sub) {
   auto a = std::make_shared<CalibrateArgs>();
   sub.add_option("--test", a->test,
-                 "Virtual test: chisel (draft in a soil bin), rotary (one blade's torque, power, forces) or analytic "
-                 "(known function, for checks)")
+                 "Virtual test: chisel (draft in a soil bin), rotary (one blade's torque, power, forces), repose, shear, "
+                 "slide (the calib-test samples) or analytic (known function, for checks)")
       ->capture_default_str();
   sub.add_option("--target", a->target, "RESPONSE=VALUE to hit, e.g. draft_N=712 (unit in the response name)");
   sub.add_option("--params", a->params, "YAML file of the parameters and their screening levels (docs/studies.md)");

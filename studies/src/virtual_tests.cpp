@@ -278,14 +278,15 @@ VirtualTest rotary_test(const RotaryTestOptions& opt) {
   return t;
 }
 
-std::vector<std::string> virtual_test_names() { return {"chisel", "rotary", "analytic"}; }
+std::vector<std::string> virtual_test_names() { return {"chisel", "rotary", "repose", "shear", "slide", "analytic"}; }
 
 VirtualTest make_virtual_test(const std::string& name, const ChiselTestOptions& chisel) {
   if (name == "analytic") return analytic_test();
   if (name == "chisel") return chisel_test(chisel);
   if (name == "rotary") return rotary_test({});
+  if (name == "repose" || name == "shear" || name == "slide") return calibration_sample_test(name);
   const std::string near = closest_spelling(name, virtual_test_names());
-  throw InputError(fmt::format("--test '{}' is not a virtual test (valid: chisel, rotary, analytic){}", name,
+  throw InputError(fmt::format("--test '{}' is not a virtual test (valid: chisel, rotary, repose, shear, slide, analytic){}", name,
                                near.empty() ? "" : "; did you mean '" + near + "'?"));
 }
 

@@ -58,3 +58,33 @@ TEST(StudiesRotaryTest, BadInputNamesTheProblem) {
 
 }  // namespace
 }  // namespace biotill::studies
+
+namespace biotill::studies {
+namespace {
+
+TEST(StudiesSampleTests, CalibTestSamplesAreVirtualTests) {
+  for (const char* name : {"repose", "shear", "slide"}) {
+    const VirtualTest t = make_virtual_test(name);
+    EXPECT_EQ(t.name, name);
+    EXPECT_NE(t.parameter("soil_soil_friction"), nullptr) << name;
+    EXPECT_FALSE(t.responses.empty());
+  }
+  EXPECT_NE(make_virtual_test("shear").response("cohesion_kPa"), nullptr);
+  EXPECT_NE(make_virtual_test("repose").response("angle_deg"), nullptr);
+  // The sliding plate: its effective friction follows the soil-steel contact friction.
+  const VirtualTest slide = make_virtual_test("slide");
+  const ResponseMap lo = slide.run({{"soil_steel_friction", 0.3}, {kReplicateKey, 0}});
+  const ResponseMap hi = slide.run({{"soil_steel_friction", 0.6}, {kReplicateKey, 0}});
+  std::printf("slide mu_eff %.4f (mu 0.3), %.4f (mu 0.6)\n", lo.at("mu_effective"), hi.at("mu_effective"));
+  EXPECT_GT(lo.at("normal_force_N"), 0);
+  EXPECT_GT(hi.at("mu_effective"), lo.at("mu_effective") + 0.1);
+  try {
+    make_virtual_test("slid");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'slide'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace biotill::studies

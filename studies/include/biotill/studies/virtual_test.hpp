@@ -99,7 +99,17 @@ struct RotaryTestOptions {
 /// vertical_N, particles: any of them can be a calibration target.
 VirtualTest rotary_test(const RotaryTestOptions& opt);
 
-/// By name: "analytic", "chisel" or "rotary"; InputError naming the valid tests.
+/// The soil-calibration tests of `biotill calib-test` as virtual tests
+/// (tillage/repose_test.hpp, shear_box.hpp, slide_plate.hpp at their default
+/// set-ups; the sample is filled afresh from the job's preset values):
+///  `repose`: angle_deg; `shear`: cohesion_kPa, friction_angle_deg,
+///  r_squared (Mohr–Coulomb over seed 000's six normal stresses);
+///  `slide`: mu_effective, friction_force_N, normal_force_N.
+VirtualTest calibration_sample_test(const std::string& name, const std::string& soil = "yrd-loam",
+                                    const std::string& scale = "quick", std::uint64_t seed = 1);
+
+/// By name: "analytic", "chisel", "rotary", "repose", "shear" or "slide";
+/// InputError naming the valid tests.
 VirtualTest make_virtual_test(const std::string& name, const ChiselTestOptions& chisel = {});
 std::vector<std::string> virtual_test_names();
 
