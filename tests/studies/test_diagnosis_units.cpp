@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "biotill/common/error.hpp"
 #include "biotill/studies/candidate_causes.hpp"
 #include "biotill/studies/diagnosis.hpp"
@@ -18,8 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One folder per test process: ctest runs these tests side by side.
 fs::path temp_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "biotill-diagnosis-units";
+  const fs::path dir = fs::temp_directory_path() / ("biotill-diagnosis-units-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / name) << text;
   return dir / name;
