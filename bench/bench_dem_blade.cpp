@@ -6,7 +6,8 @@
 //
 // The bed is built once per process (jittered simple-cubic lattice, then
 // kSettleSteps under gravity) and copied into each benchmark, so the settle
-// cost is outside the timed loop. Each benchmark then lets the blade enter
+// cost is outside the timed loop (BIOTILL_BENCH_BED=file caches the settled
+// state between runs). Each benchmark then lets the blade enter
 // for kEntrySteps (untimed) and times a fixed number of steps, so 1 and 2
 // threads time exactly the same motion.
 #include <benchmark/benchmark.h>
@@ -14,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <random>
 #include <vector>
@@ -26,7 +28,7 @@ using namespace biotill::dem;
 
 namespace {
 constexpr double kR = 4e-3;                  // sphere radius, m
-constexpr int kNx = 75, kNy = 40, kNz = 20;  // 60 000 spheres, 0.6 x 0.32 x 0.16 m
+constexpr int kNz = 20;  // layers: 0.16 m deep bed
 constexpr double kOmega = 240.0 * 2 * M_PI / 60;  // rad/s
 constexpr double kBladeR = 0.2, kDepth = 0.1, kAdvance = 0.5;  // m, m, m/s
 
@@ -34,6 +36,9 @@ long env_long(const char* name, long dflt) {
   const char* s = std::getenv(name);
   return s ? std::atol(s) : dflt;
 }
+// Lattice size (env BIOTILL_BENCH_NX, _NY: scaling runs); default 75 x 40 x 20
+// = 60 000 spheres, 0.6 x 0.32 x 0.16 m.
+const int kNx = int(env_long("BIOTILL_BENCH_NX", 75)), kNy = int(env_long("BIOTILL_BENCH_NY", 40));
 
 ContactTable soil_table() {
   const Material soil = bench_dem::seed000_soil();
@@ -111,7 +116,21 @@ const Simulation& settled_bed() {
         for (int ix = 0; ix < kNx; ++ix)
           s->add_sphere({ix * a + 2e-5 * un(rng), iy * a + 2e-5 * un(rng), iz * a + 2e-5 * un(rng)},
                         kR * (1 + 0.002 * un(rng)), 0);
+    // Optional cache of the settled bed (BIOTILL_BENCH_BED=file): the same
+    // state bitwise, without the settling cost on every run.
+    const char* cache = std::getenv("BIOTILL_BENCH_BED");
+    if (cache) {
+      std::ifstream in(cache, std::ios::binary);
+      if (in) {
+        s->load_state(in, cache);
+        return s;
+      }
+    }
     s->run(env_long("BIOTILL_BENCH_SETTLE_STEPS", 1500));
+    if (cache) {
+      std::ofstream out(cache, std::ios::binary);
+      s->save_state(out);
+    }
     return s;
   }();
   return *sim;
@@ -128,7 +147,8 @@ void BM_DemBladeBed(benchmark::State& state) {
     ztop = std::max(ztop, P.x[i].z + P.radius[i]);
     vmean += norm(P.v[i]) / n;
   }
-  const Vec3 pivot{0.2, 0.1, ztop + kBladeR - kDepth};
+  const double a = 2 * kR * 0.998;  // lattice spacing (bed length kNx a)
+  const Vec3 pivot{std::min(0.2, 0.5 * kNx * a), std::min(0.1, 0.5 * kNy * a), ztop + kBladeR - kDepth};
   MeshWall blade = blade_mesh(pivot, 66.0 * M_PI / 180);  // tip 19 mm above the surface
   blade.set_rotation(pivot, {0, 1, 0}, [](double) { return kOmega; });
   blade.set_translation([](double) { return Vec3{kAdvance, 0, 0}; });

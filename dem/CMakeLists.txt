@@ -53,3 +53,6 @@ target_link_libraries(biotill_dem PRIVATE yaml-cpp)
 # sqrt and friends without errno: lets the contact kernel use the hardware
 # square root inline; results are bitwise unchanged (no -ffast-math).
 target_compile_options(biotill_dem PRIVATE -fno-math-errno)
+# No FMA contraction: the SIMD pair batch (detail/pair_batch.hpp) and the
+# scalar contact kernel must round identically (bitwise equal results).
+target_compile_options(biotill_dem PRIVATE -ffp-contract=off -march=native)

@@ -6,7 +6,10 @@
 #include <cmath>
 #include <string>
 
+#include <omp.h>
+
 #include "biotill/common/error.hpp"
+#include "biotill/dem/detail/pair_batch.hpp"
 #include "biotill/dem/simulation.hpp"
 
 namespace biotill::dem {
@@ -74,6 +77,104 @@ void Simulation::pair_rows() {
   }
 }
 
+// The same worksharing loop for Hertz + history laws, in SIMD batches
+// (detail/pair_batch.hpp, bitwise the scalar kernel): per block of rows, the
+// entries within reach fill kPairLanes lanes at a time, and i's side is
+// summed per row in entry order as above.
+template <int kC, int kR>
+void Simulation::pair_rows_batched() {
+  constexpr int L = detail::kPairLanes;
+  constexpr int kRows = 64;  // rows per block
+  const int n = int(p_.size());
+  const int nblocks = (n + kRows - 1) / kRows;
+  const double dt = cfg_.dt;
+  const double gap = gap_;
+  const Vec3* X = p_.x.data();
+  const Vec3* V = p_.v.data();
+  const Vec3* W = p_.w.data();
+  const double* Rad = p_.radius.data();
+  const double* Mass = p_.mass.data();
+  const int* Type = p_.type.data();
+  const int* off = nl_.offset.data();
+  const int* J = nl_.j.data();
+  const int* TP = nl_.t_pos.data();
+  ContactHistory* H = nl_.hist.data();
+  PairForce* PF = pair_force_.data();
+  const char* BE = bonded_entry_.empty() ? nullptr : bonded_entry_.data();
+  const int* Body = p_.body.data();
+  const Vec3 g = cfg_.gravity;
+  const int ntypes = table_.num_types();
+  PairScratch& s = pair_scratch_[omp_get_thread_num()];
+  detail::PairLanes& in = s.in;
+  detail::PairLanesOut& out = s.out;
+  if (ntypes == 1)
+    for (int l = 0; l < L; ++l) in.set_consts(l, table_.pair(0, 0));
+  int lane_k[L];
+  int k0 = 0, nl = 0;
+  auto flush = [&] {
+    if (nl < L) in.pad_from(nl - 1);
+    detail::pair_lanes<kC, kR>(in, dt, out);
+    // Field by field from the lane arrays (whole-struct copies went through
+    // the stack and stalled on store forwarding).
+    using O = detail::PairLanesOut::Field;
+    const auto& o = out.v;
+    for (int l = 0; l < nl; ++l) {
+      const int k = lane_k[l];
+      PairForce& pf = PF[TP[k]];
+      pf.f.x = o[O::FX][l], pf.f.y = o[O::FY][l], pf.f.z = o[O::FZ][l];
+      pf.tj.x = o[O::TJX][l], pf.tj.y = o[O::TJY][l], pf.tj.z = o[O::TJZ][l];
+      PairScratch::Own& ow = s.own[std::size_t(k - k0)];
+      ow.f.x = o[O::FX][l], ow.f.y = o[O::FY][l], ow.f.z = o[O::FZ][l];
+      ow.t.x = o[O::TIX][l], ow.t.y = o[O::TIY][l], ow.t.z = o[O::TIZ][l];
+      ContactHistory& h = H[k];
+      h.shear.x = o[O::SX][l], h.shear.y = o[O::SY][l], h.shear.z = o[O::SZ][l];
+      h.roll.x = o[O::MX][l], h.roll.y = o[O::MY][l], h.roll.z = o[O::MZ][l];
+      h.plastic = 0;
+    }
+    nl = 0;
+  };
+#pragma omp for schedule(dynamic, 4) nowait
+  for (int b = 0; b < nblocks; ++b) {
+    const int i0 = b * kRows, i1 = std::min(n, i0 + kRows);
+    k0 = off[i0];
+    s.own.resize(std::size_t(off[i1] - k0));
+    for (int i = i0; i < i1; ++i) {
+      const Vec3 xi = X[i], vi = V[i], wi = W[i];
+      const double ri = Rad[i], mi = Mass[i];
+      for (int k = off[i]; k < off[i + 1]; ++k) {
+        const int j = J[k];
+        const double rj = Rad[j];
+        const double reach = ri + rj + gap;
+        const Vec3 d = xi - X[j];
+        const double r2 = norm2(d);
+        if (r2 >= reach * reach || r2 == 0.0 || (BE && BE[k])) {
+          PF[TP[k]] = PairForce{};
+          s.own[std::size_t(k - k0)] = PairScratch::Own{};
+          ContactHistory& h = H[k];
+          if (any_history(h)) h = ContactHistory{};  // §1.5 item 7: reset on separation
+          continue;
+        }
+        if (ntypes > 1) in.set_consts(nl, table_.pair(Type[i], Type[j]));
+        in.set_pair(nl, d, ri, rj, mi, Mass[j], vi - V[j], wi, W[j], H[k]);
+        lane_k[nl++] = k;
+        if (nl == L) flush();
+      }
+    }
+    if (nl > 0) flush();
+    for (int i = i0; i < i1; ++i) {
+      // Gravity (clump members: on the body) plus i's own entries in entry order.
+      Vec3 fi = Body[i] < 0 ? Mass[i] * g : Vec3{}, tqi{};
+      for (int k = off[i]; k < off[i + 1]; ++k) {
+        const PairScratch::Own& o = s.own[std::size_t(k - k0)];
+        fi += o.f;
+        tqi += o.t;
+      }
+      p_.f[i] = fi;
+      p_.t[i] = tqi;
+    }
+  }
+}
+
 void Simulation::dispatch_pair_rows() {
   // One law for every type pair (the common case): use a compile-time
   // specialised loop; otherwise the run-time switch inside the kernel.
@@ -85,22 +186,21 @@ void Simulation::dispatch_pair_rows() {
       uniform = uniform && c.normal == c0.normal && c.tangential == c0.tangential &&
                 c.cohesion == c0.cohesion && c.rolling == c0.rolling;
     }
-  constexpr int H = int(NormalModel::hertz), T = int(TangentialModel::history);
   if (uniform && c0.normal == NormalModel::hertz && c0.tangential == TangentialModel::history) {
-#define BIOTILL_DEM_CASE(C, R)                                                  \
-  if (c0.cohesion == CohesionModel::C && c0.rolling == RollingModel::R) {       \
-    pair_rows<H, T, int(CohesionModel::C), int(RollingModel::R)>();             \
-    return;                                                                     \
+    // Batched SIMD kernel for every cohesion and for rolling none / epsd2 /
+    // cdt (EDEM standard rolling: the scalar loop below).
+#define BIOTILL_DEM_CASE(C, R)                                            \
+  if (c0.cohesion == CohesionModel::C && c0.rolling == RollingModel::R) { \
+    pair_rows_batched<int(CohesionModel::C), int(RollingModel::R)>();     \
+    return;                                                               \
   }
-    BIOTILL_DEM_CASE(none, none)
-    BIOTILL_DEM_CASE(none, epsd2)
-    BIOTILL_DEM_CASE(none, cdt)
-    BIOTILL_DEM_CASE(sjkr, none)
-    BIOTILL_DEM_CASE(sjkr, epsd2)
-    BIOTILL_DEM_CASE(sjkr, cdt)
-    BIOTILL_DEM_CASE(sjkr2, epsd2)
-    BIOTILL_DEM_CASE(edem_linear_v2, epsd2)
-    BIOTILL_DEM_CASE(edem_linear_v2, none)
+#define BIOTILL_DEM_CASES(C) BIOTILL_DEM_CASE(C, none) BIOTILL_DEM_CASE(C, epsd2) BIOTILL_DEM_CASE(C, cdt)
+    BIOTILL_DEM_CASES(none)
+    BIOTILL_DEM_CASES(sjkr)
+    BIOTILL_DEM_CASES(sjkr2)
+    BIOTILL_DEM_CASES(edem_linear_v1)
+    BIOTILL_DEM_CASES(edem_linear_v2)
+#undef BIOTILL_DEM_CASES
 #undef BIOTILL_DEM_CASE
   }
   pair_rows<-1, -1, -1, -1>();
@@ -154,6 +254,7 @@ void Simulation::compute_forces(bool final_kick) {
   const int nw = np + 2 * nm;
   const int nb = (n + kWallBlock - 1) / kWallBlock;
   wall_part_.assign(std::size_t(nb) * nw, Vec3{});  // capacity kept: no allocation per step
+  if (int(pair_scratch_.size()) < cfg_.threads) pair_scratch_.resize(std::size_t(cfg_.threads));
   int failed = 0;
   std::string failure;
   // One parallel region per force pass (a barrier between the loops that

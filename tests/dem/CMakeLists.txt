@@ -30,3 +30,9 @@ biotill_add_test(test_dem_repose
     test_heap_angle.cpp
     test_repose.cpp
   DEPS biotill_dem)
+# SIMD pair batch vs the scalar kernel, bitwise: both compiled here with the
+# dem library's floating-point flags (no FMA contraction).
+biotill_add_test(test_dem_pair_batch
+  SOURCES test_pair_batch.cpp
+  DEPS biotill_dem)
+target_compile_options(test_dem_pair_batch PRIVATE -ffp-contract=off -march=native -fno-math-errno)

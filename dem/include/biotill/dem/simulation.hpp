@@ -13,6 +13,7 @@
 #include "biotill/dem/clump_bodies.hpp"
 #include "biotill/dem/contact/parallel_bond.hpp"
 #include "biotill/dem/contact_table.hpp"
+#include "biotill/dem/detail/pair_batch.hpp"
 #include "biotill/dem/mesh_wall.hpp"
 #include "biotill/dem/neighbor_list.hpp"
 #include "biotill/dem/particles.hpp"
@@ -164,6 +165,8 @@ class Simulation {
   void dispatch_pair_rows();
   template <int kN, int kT, int kC, int kR>
   void pair_rows();
+  template <int kC, int kR>
+  void pair_rows_batched();
   void wall_rows(int& failed, std::string& failure);
   void reduce_rows(bool final_kick);
   void move_walls();
@@ -190,6 +193,15 @@ class Simulation {
     Vec3 f, tj;
   };
   std::vector<PairForce> pair_force_;
+  struct PairScratch {  // per thread: one row block of pair_rows_batched
+    detail::PairLanes in;
+    detail::PairLanesOut out;
+    struct Own {
+      Vec3 f, t;
+    };
+    std::vector<Own> own;  // per entry of the block: i's side
+  };
+  std::vector<PairScratch> pair_scratch_;
   std::vector<Vec3> x_ref_;   // positions at the last rebuild
   std::vector<Vec3> x_cref_;  // positions at the last wall-candidate search
   double cand_excess_ = 0;    // max |x_cref_ - x_ref_|, m
