@@ -26,6 +26,7 @@ biotill_add_library(dem
     src/simulation_state.cpp
     src/mesh_wall_state.cpp
     src/run.cpp
+    src/particle_csv.cpp
     src/vtk.cpp
     src/validation/setup.cpp
     src/validation/registry.cpp
@@ -44,9 +45,12 @@ biotill_add_library(dem
     src/deck/mesh_load.cpp
     src/deck/mesh_wear.cpp
     src/deck/bonds.cpp
+    src/deck/particle_file.cpp
     src/deck/build.cpp
     src/heap_angle.cpp
     src/repose_case.cpp
+    src/liggghts_export.cpp
+    src/liggghts_run.cpp
   DEPS biotill_common biotill_geometry Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # yaml-cpp only in src/deck/ (decks); not exposed by any public header.
 target_link_libraries(biotill_dem PRIVATE yaml-cpp)

@@ -1,6 +1,8 @@
 // biotill sim DECK.yaml --out DIR [--resume] [--threads N]: runs a DEM deck
 // (biotill/dem/deck.hpp) with the run driver (biotill/dem/run.hpp) and
-// writes timeseries.csv, VTK snapshots, checkpoints and summary.json into DIR.
+// writes timeseries.csv, VTK snapshots, checkpoints and summary.json into DIR;
+// --engine liggghts --np N runs the same deck in LIGGGHTS 3.8 under mpirun
+// (biotill/dem/liggghts_run.hpp) into the same files.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 
 #include "biotill/common/error.hpp"
 #include "biotill/dem/deck.hpp"
+#include "biotill/dem/liggghts_run.hpp"
 #include "biotill/dem/run.hpp"
 #include "commands.hpp"
 
@@ -49,7 +52,26 @@ struct SimArgs {
   bool resume = false;
   int threads = 0;
   long steps = -1;
+  std::string engine = "bundled";
+  int np = 1;
 };
+
+int run_in_liggghts(const SimArgs& a, const dem::Deck& deck) {
+  if (a.resume || a.steps >= 0)
+    throw InputError("sim --engine liggghts: --resume and --steps apply to the bundled engine only");
+  dem::LiggghtsRunOptions o;
+  o.np = a.np;
+  o.particles_csv = deck.outputs.particles_csv;
+  for (const auto& m : deck.meshes) o.mesh_names.push_back(std::filesystem::path(m.file).stem().string());
+  info(fmt::format("{}: LIGGGHTS 3.8, {} process{}, dt = {:.3g} s, {} steps", deck.path, a.np, a.np > 1 ? "es" : "",
+                   deck.dt_s, std::llround(deck.duration_s / deck.dt_s)));
+  const dem::LiggghtsRunSummary s = dem::run_liggghts(deck, a.out, o);
+  for (const auto& n : s.notes) warn(n);
+  std::cout << fmt::format("completed in LIGGGHTS: {} steps, {} particles, {:.3g} particle-steps/s (loop {:.3g} s of "
+                           "{:.3g} s), outputs in {}, log {}\n",
+                           s.steps, s.particles, s.particle_steps_per_s, s.loop_s, s.wall_s, a.out, s.log.string());
+  return 0;
+}
 
 Runner setup_sim(CLI::App& sub) {
   auto a = std::make_shared<SimArgs>();
@@ -64,9 +86,14 @@ Runner setup_sim(CLI::App& sub) {
                  "Pause after this many steps of this call (-1: run to the deck's duration), writing a checkpoint "
                  "there; continue with --resume")
       ->check(CLI::Range(-1L, 1L << 50));
+  sub.add_option("--engine", a->engine, "bundled (biotill's solver) or liggghts (LIGGGHTS 3.8 under mpirun)")
+      ->check(CLI::IsMember({"bundled", "liggghts"}));
+  sub.add_option("--np", a->np, "LIGGGHTS MPI processes (--engine liggghts)")->check(CLI::PositiveNumber);
   return [a]() -> int {
     const dem::Deck deck = dem::load_deck(a->deck);
     for (const auto& w : deck.warnings) warn(w);
+    if (a->engine == "liggghts") return run_in_liggghts(*a, deck);
+    if (a->np != 1) throw InputError("sim: --np applies to --engine liggghts; use --threads for the bundled engine");
     std::unique_ptr<dem::Simulation> sim = dem::build_simulation(deck);
     sim->set_threads(a->threads > 0 ? a->threads : deck.threads);
 
@@ -78,7 +105,8 @@ Runner setup_sim(CLI::App& sub) {
     o.out_dir = a->out;
     o.resume = a->resume;
     o.max_steps = a->steps;
-    o.checkpoint_on_stop = true;  // --steps is a planned pause: resumable
+    o.checkpoint_on_stop = true;
+    o.particles_csv = deck.outputs.particles_csv;  // --steps is a planned pause: resumable
     o.progress = [](const dem::RunProgress& p) { info(dem::progress_line(p)); };
     domain_of(deck, o.domain_lo, o.domain_hi);
     for (const auto& m : deck.meshes) o.mesh_names.push_back(std::filesystem::path(m.file).stem().string());

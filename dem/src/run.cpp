@@ -15,6 +15,7 @@
 
 #include "biotill/common/atomic_write.hpp"
 #include "biotill/common/error.hpp"
+#include "biotill/dem/particle_csv.hpp"
 #include "biotill/dem/vtk.hpp"
 
 namespace biotill::dem {
@@ -159,6 +160,11 @@ class Driver {
     s.snapshots = snapshots_written_;
     s.timeseries_rows = rows_;
     write_triangle_tables();
+    if (o_.particles_csv)
+      write_particle_csv(dir_ / "particles.csv", particle_rows(sim_),
+                         fmt::format("biotill dem particles at t = {:.12g} s (step {}); material = index in the "
+                                     "deck's materials",
+                                     sim_.time(), sim_.steps_done()));
     write_summary(s, s.completed ? "completed" : "stopped", "", t0);
     return s;
   }
@@ -173,7 +179,7 @@ class Driver {
     std::vector<fs::path> old;
     for (const auto& e : fs::directory_iterator(dir_)) {
       const std::string f = e.path().filename().string();
-      bool ours = f == "timeseries.csv" || f == "summary.json" || f == "checkpoint.json" ||
+      bool ours = f == "timeseries.csv" || f == "summary.json" || f == "checkpoint.json" || f == "particles.csv" ||
                   (starts_with(f, "checkpoint_") && ends_with(f, ".bin"));
       for (const auto& m : mesh_names_) ours = ours || f == m + "_triangles.csv";
       for (const auto& st : stems)
@@ -381,7 +387,8 @@ class Driver {
                      std::chrono::steady_clock::time_point t0) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double n = double(sim_.particles().size());
-    json j = {{"status", status},
+    json j = {{"engine", "bundled"},
+              {"status", status},
               {"error", error},
               {"resumed", s.resumed},
               {"start_step", s.start_step},

@@ -71,6 +71,13 @@ std::unique_ptr<Simulation> build_simulation(const Deck& d) {
     const DeckTemplate& t = d.template_named(ins.template_name);
     const int ti = int(&t - d.templates.data());
     const int mat = d.material_index(t.material);
+    if (ins.from_file()) {  // as the file gives them; later draws avoid them
+      for (std::size_t q = 0; q < ins.file_x.size(); ++q) {
+        sim->add_sphere(ins.file_x[q], ins.file_radius[q], mat, ins.file_v[q] + ins.velocity, ins.file_w[q]);
+        placed.push_back({ins.file_x[q], ins.file_radius[q]});
+      }
+      continue;
+    }
     InsertionSpec s;
     s.region = ins.region;
     s.size = t.size;

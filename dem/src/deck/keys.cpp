@@ -37,6 +37,9 @@ const std::vector<DeckKey>& deck_keys() {
       {"outputs.timeseries_interval", "number", "s", "0.001", NORANGE, "time-series CSV row interval; 0 = off"},
       {"outputs.vtk_interval", "number", "s", "0", NORANGE, "VTK snapshot interval; 0 = off"},
       {"outputs.checkpoint_interval", "number", "s", "0", NORANGE, "checkpoint interval; 0 = off"},
+      {"outputs.particles_csv", "bool", "-", "false", NORANGE,
+       "write particles.csv (id, material, position, radius, velocities of every sphere) at the end; input of "
+       "insertions[].file"},
       {"outputs.directory", "string", "-", "\"\"", NORANGE,
        "output folder, relative to the deck; empty = the runner's default"},
       {"materials", "list", "-", "required", NORANGE, "material definitions"},
@@ -93,7 +96,11 @@ const std::vector<DeckKey>& deck_keys() {
       {"templates[].size.sd", "number", "-", "0", 0.0, 1, "normal: standard deviation of the factor"},
       {"insertions", "list", "-", "-", NORANGE, "particle insertions, done in order, none overlapping"},
       {"insertions[].template", "string", "-", "required", NORANGE, "template name"},
-      {"insertions[].region", "map", "-", "required", NORANGE, "where particles are placed (wholly inside)"},
+      {"insertions[].file", "string", "-", "-", NORANGE,
+       "CSV of spheres placed as they are (columns x_m, y_m, z_m, radius_m, optional vx_m_s .. wz_rad_s; a "
+       "run's particles.csv), relative to the deck; instead of region and count"},
+      {"insertions[].region", "map", "-", "-", NORANGE,
+       "where particles are placed (wholly inside); required unless file is given"},
       {"insertions[].region.type", "box | cylinder", "-", "box", NORANGE, "region shape"},
       {"insertions[].region.min", "vec3", "m", "-", NORANGE, "box: lower corner"},
       {"insertions[].region.max", "vec3", "m", "-", NORANGE, "box: upper corner"},

@@ -205,7 +205,15 @@ void parse_insertions(const Reader& r, const YAML::Node& root, Deck& d) {
     if (!found)
       r.fail(n["template"], w.key("template"),
              "template '" + ins.template_name + "' is not defined in templates (defined: " + names + ")");
-    if (!n["region"]) r.fail(n, w.key("region"), "missing (required)");
+    if (n["file"]) {
+      for (const char* k : {"region", "count", "bulk_density", "mass", "placement", "attempts"})
+        if (n[k]) r.fail(n[k], w.key(k), "does not apply to an insertion from a file (the file gives the spheres)");
+      detail::load_particle_file(r, n, w, d, ins);
+      ins.velocity = r.vec3(n, w, "velocity");
+      d.insertions.push_back(ins);
+      continue;
+    }
+    if (!n["region"]) r.fail(n, w.key("region"), "missing (required unless file is given)");
     const YAML::Node g = n["region"];
     const Where wg = w.key("region");
     r.check_map(g, wg);
@@ -349,6 +357,7 @@ Deck parse_deck(const std::string& text, const std::string& name) {
     d.outputs.vtk_interval_s = r.number(out, wo, "vtk_interval");
     d.outputs.checkpoint_interval_s = r.number(out, wo, "checkpoint_interval");
     d.outputs.directory = r.string(out, wo, "directory");
+    d.outputs.particles_csv = r.boolean(out, wo, "particles_csv");
     for (const char* k : {"timeseries_interval", "vtk_interval", "checkpoint_interval"})
       if (r.number(out, wo, k) < 0) r.fail(out[k], wo.key(k), "must be >= 0 s (0 = off)");
 

@@ -22,6 +22,7 @@ struct DeckOutputs {
   double timeseries_interval_s = 1e-3;  ///< 0 = off
   double vtk_interval_s = 0;            ///< 0 = off
   double checkpoint_interval_s = 0;     ///< 0 = off
+  bool particles_csv = false;           ///< particles.csv at the end (input of insertions[].file)
   std::string directory;                ///< empty: the runner's default
 };
 
@@ -56,6 +57,13 @@ struct DeckInsertion {
   InsertionSpec::Placement placement = InsertionSpec::Placement::random;
   long attempts_per_particle = 1000;
   Vec3 velocity;               ///< m/s
+  /// From a particle file (insertions[].file, e.g. a settled bed's
+  /// particles.csv): the spheres as they are, in file order, instead of a
+  /// region draw. Loaded and checked by parse_deck; SI units.
+  std::string file;
+  std::vector<Vec3> file_x, file_v, file_w;  ///< m, m/s, rad/s
+  std::vector<double> file_radius;           ///< m
+  bool from_file() const { return !file.empty(); }
 };
 
 struct DeckWall {

@@ -39,6 +39,8 @@ struct RunOptions {
   /// max_escaped_fraction of the particles outside it is a divergence.
   Vec3 domain_lo, domain_hi;
   double max_escaped_fraction = 0.01;
+  /// Write particles.csv (particle_csv.hpp) when the call returns (also after a --steps pause).
+  bool particles_csv = false;
   std::vector<std::string> mesh_names;   ///< column/file prefixes; default mesh0, mesh1, ...
   std::vector<std::string> plane_names;  ///< default plane0, plane1, ...
 };
