@@ -14,6 +14,7 @@ PKGS=(
   libplplot-dev plplot-driver-cairo  # plot/: scientific plots to PNG (pngcairo)
   libcgal-dev libassimp-dev  # geometry/: mesh checks, polygon triangulation (CGAL); STL/OBJ/PLY reading (assimp)
   libyaml-cpp-dev      # dem/: YAML simulation decks (line numbers in error messages)
+  liggghts openmpi-bin # dem/: LIGGGHTS 3.8 runs of a deck (sim --engine liggghts, test_dem_liggghts, bench/liggghts_side_by_side.sh) under mpirun
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -86,19 +86,6 @@ struct Model {
 };
 
 Model map_model(const Deck& d, const Used& u, const ContactTable& t) {
-  for (const auto& ins : d.insertions)
-    if (d.template_named(ins.template_name).is_clump())
-      refuse(d, "template '" + ins.template_name +
-                    "' is a multi-sphere clump; LIGGGHTS' fix multisphere is not mapped by biotill");
-  if (!d.bonds.empty())
-    refuse(d, "bonds (parallel bonds, Potyondy & Cundall 2004): LIGGGHTS-PUBLIC 3.8 has no bonded-particle model");
-  for (std::size_t k = 0; k < d.meshes.size(); ++k) {
-    const DeckMesh& m = d.meshes[k];
-    if (m.track_loads || m.wear_constant > 0 || !m.groups.empty())
-      refuse(d, fmt::format("meshes[{}] ('{}'): Archard wear and per-triangle load tracking (wear_constant, "
-                            "track_loads, groups) have no LIGGGHTS 3.8 counterpart (its only wear model is Finnie's)",
-                            k, m.file));
-  }
   Model m;
   m.normal = common_name(d, u, "normal", [&](std::pair<int, int> p) -> std::string {
     const ContactModelSpec& s = t.spec(p.first, p.second);
@@ -184,6 +171,20 @@ Model map_model(const Deck& d, const Used& u, const ContactTable& t) {
     }
     return "";
   });
+  // Features without a counterpart (after the laws: those name the pair).
+  for (const auto& ins : d.insertions)
+    if (d.template_named(ins.template_name).is_clump())
+      refuse(d, "template '" + ins.template_name +
+                    "' is a multi-sphere clump; LIGGGHTS' fix multisphere is not mapped by biotill");
+  if (!d.bonds.empty())
+    refuse(d, "bonds (parallel bonds, Potyondy & Cundall 2004): LIGGGHTS-PUBLIC 3.8 has no bonded-particle model");
+  for (std::size_t k = 0; k < d.meshes.size(); ++k) {
+    const DeckMesh& m = d.meshes[k];
+    if (m.track_loads || m.wear_constant > 0 || !m.groups.empty())
+      refuse(d, fmt::format("meshes[{}] ('{}'): Archard wear and per-triangle load tracking (wear_constant, "
+                            "track_loads, groups) have no LIGGGHTS 3.8 counterpart (its only wear model is Finnie's)",
+                            k, m.file));
+  }
   // A pair without friction, cohesion or rolling gets a zero coefficient in
   // the shared sub-model: mu = 0 makes the history spring slide with zero
   // force (§1.5), k = 0 zero cohesion, mu_r = 0 a zero rolling torque (§3).

@@ -30,3 +30,7 @@ biotill_add_test(test_dem_repose
     test_heap_angle.cpp
     test_repose.cpp
   DEPS biotill_dem)
+# LIGGGHTS 3.8 export and runner (the runs skip without liggghts on PATH).
+biotill_add_test(test_dem_liggghts
+  SOURCES test_liggghts.cpp
+  DEPS biotill_dem nlohmann_json::nlohmann_json)
