@@ -67,10 +67,14 @@ outputs: {timeseries_interval: 0.05, particles_csv: true}
 insertions:
   - {template: soil8, region: {type: box, min: [0.005, 0.005, 0.005], max: [0.595, 0.295, $FILL_TOP]}, count: $N}
 EOF
-} > settle.yaml
-if [ ! -f bed/particles.csv ] || [ settle.yaml -nt bed/particles.csv ]; then
+} > settle.new.yaml
+# Settle again only when the settling deck changed (or never ran).
+if [ ! -f bed/particles.csv ] || ! cmp -s settle.new.yaml settle.yaml; then
+  mv settle.new.yaml settle.yaml
   echo "== settling $N spheres for $SETTLE_TIME s (biotill, $THREADS threads)" >&2
   "$BIN" --quiet sim settle.yaml --out bed > bed.log
+else
+  rm -f settle.new.yaml
 fi
 
 # 2. The IT245 blade, turned so that its tip points forward (+x) at shaft
