@@ -9,7 +9,9 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
   const int n = int(p.size());
   const double h = 0.5 * dt;
   double maxd2 = 0;  // max is exact, so this reduction is thread-count independent
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : maxd2)
+// Dynamic chunks: per-particle work, so the schedule cannot change results,
+// and a slower core (shared virtual CPUs differ by up to 1.5x) takes fewer.
+#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads) reduction(max : maxd2)
   for (int i = 0; i < n; ++i) {
     p.v[i] += (h * p.inv_mass[i]) * p.f[i];
     p.w[i] += (h * p.inv_inertia[i]) * p.t[i];
@@ -22,7 +24,7 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
 void kick(Particles& p, double dt, int threads) {
   const int n = int(p.size());
   const double h = 0.5 * dt;
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads)
   for (int i = 0; i < n; ++i) {
     p.v[i] += (h * p.inv_mass[i]) * p.f[i];
     p.w[i] += (h * p.inv_inertia[i]) * p.t[i];

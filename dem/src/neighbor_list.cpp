@@ -104,7 +104,7 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
   cell_of.resize(n);
   cell_list.resize(n);
   cell_start.assign(ncell + 1, 0);
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 4096) num_threads(threads)
   for (int i = 0; i < n; ++i) cell_of[i] = g.cell_of(p.x[i]);
   for (int i = 0; i < n; ++i) ++cell_start[cell_of[i] + 1];
   for (int c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
@@ -118,25 +118,24 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
   // read a few contiguous runs instead of scattered particle data.
   std::vector<Packed>& packed = scr_.packed;
   packed.resize(n);
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 4096) num_threads(threads)
   for (int k = 0; k < n; ++k) {
     const int i = cell_list[k];
     packed[k] = {p.x[i].x, p.x[i].y, p.x[i].z, p.radius[i]};
   }
 
   // One pass over the 3 x 3 rows of 3 consecutive cells around each
-  // particle, keeping j > i; each thread fills a contiguous block of
-  // particles, so concatenating the blocks in order is thread-count free.
+  // particle, keeping j > i. Fixed blocks of particles (boundaries set by n
+  // alone) taken dynamically, so a slower core takes fewer; concatenating
+  // the blocks in order is thread-count free.
   offset.assign(n + 1, 0);
+  constexpr int kBlock = 1024;
+  const int nblocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<int>>& block = scr_.block;
-  if (int(block.size()) < threads) block.resize(threads);
-  int nblocks = 1;
-#pragma omp parallel num_threads(threads)
-  {
-    const int nb = omp_get_num_threads(), b = omp_get_thread_num();
-#pragma omp single
-    nblocks = nb;
-    const int lo = int(std::int64_t(n) * b / nb), hi = int(std::int64_t(n) * (b + 1) / nb);
+  if (int(block.size()) < nblocks) block.resize(nblocks);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int b = 0; b < nblocks; ++b) {
+    const int lo = b * kBlock, hi = std::min(n, lo + kBlock);
     std::vector<int>& out = block[b];
     out.clear();
     for (int i = lo; i < hi; ++i) {
@@ -166,10 +165,9 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
   }
   for (int i = 0; i < n; ++i) offset[i + 1] += offset[i];
   j.resize(offset[n]);
-  for (int b = 0; b < nblocks; ++b) {
-    const int lo = int(std::int64_t(n) * b / nblocks);
-    std::copy(block[b].begin(), block[b].end(), j.begin() + offset[lo]);
-  }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int b = 0; b < nblocks; ++b)
+    std::copy(block[b].begin(), block[b].end(), j.begin() + offset[b * kBlock]);
   built_ids_ = p.id;
 
   transpose(n, threads);

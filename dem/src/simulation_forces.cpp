@@ -109,13 +109,15 @@ void Simulation::pair_rows_batched() {
   detail::PairLanesOut& out = s.out;
   if (ntypes == 1)
     for (int l = 0; l < L; ++l) in.set_consts(l, table_.pair(0, 0));
-  int lane_k[L];
-  int k0 = 0, nl = 0;
+  int lane_k[L], lane_r[L];  // entry and row (within the block) of each lane
+  Vec3 acc_f[kRows], acc_t[kRows];  // i's side per row of the block
+  int nl = 0;
   auto flush = [&] {
     if (nl < L) in.pad_from(nl - 1);
     detail::pair_lanes<kC, kR>(in, dt, out);
     // Field by field from the lane arrays (whole-struct copies went through
-    // the stack and stalled on store forwarding).
+    // the stack and stalled on store forwarding). Lanes are in entry order,
+    // so each row's sum runs in entry order.
     using O = detail::PairLanesOut::Field;
     const auto& o = out.v;
     for (int l = 0; l < nl; ++l) {
@@ -123,9 +125,10 @@ void Simulation::pair_rows_batched() {
       PairForce& pf = PF[TP[k]];
       pf.f.x = o[O::FX][l], pf.f.y = o[O::FY][l], pf.f.z = o[O::FZ][l];
       pf.tj.x = o[O::TJX][l], pf.tj.y = o[O::TJY][l], pf.tj.z = o[O::TJZ][l];
-      PairScratch::Own& ow = s.own[std::size_t(k - k0)];
-      ow.f.x = o[O::FX][l], ow.f.y = o[O::FY][l], ow.f.z = o[O::FZ][l];
-      ow.t.x = o[O::TIX][l], ow.t.y = o[O::TIY][l], ow.t.z = o[O::TIZ][l];
+      Vec3& af = acc_f[lane_r[l]];
+      Vec3& at = acc_t[lane_r[l]];
+      af.x += o[O::FX][l], af.y += o[O::FY][l], af.z += o[O::FZ][l];
+      at.x += o[O::TIX][l], at.y += o[O::TIY][l], at.z += o[O::TIZ][l];
       ContactHistory& h = H[k];
       h.shear.x = o[O::SX][l], h.shear.y = o[O::SY][l], h.shear.z = o[O::SZ][l];
       h.roll.x = o[O::MX][l], h.roll.y = o[O::MY][l], h.roll.z = o[O::MZ][l];
@@ -136,11 +139,12 @@ void Simulation::pair_rows_batched() {
 #pragma omp for schedule(dynamic, 4) nowait
   for (int b = 0; b < nblocks; ++b) {
     const int i0 = b * kRows, i1 = std::min(n, i0 + kRows);
-    k0 = off[i0];
-    s.own.resize(std::size_t(off[i1] - k0));
     for (int i = i0; i < i1; ++i) {
       const Vec3 xi = X[i], vi = V[i], wi = W[i];
       const double ri = Rad[i], mi = Mass[i];
+      // Gravity (clump members: on the body), then i's entries in order.
+      acc_f[i - i0] = Body[i] < 0 ? mi * g : Vec3{};
+      acc_t[i - i0] = Vec3{};
       for (int k = off[i]; k < off[i + 1]; ++k) {
         const int j = J[k];
         const double rj = Rad[j];
@@ -149,28 +153,21 @@ void Simulation::pair_rows_batched() {
         const double r2 = norm2(d);
         if (r2 >= reach * reach || r2 == 0.0 || (BE && BE[k])) {
           PF[TP[k]] = PairForce{};
-          s.own[std::size_t(k - k0)] = PairScratch::Own{};
           ContactHistory& h = H[k];
           if (any_history(h)) h = ContactHistory{};  // §1.5 item 7: reset on separation
           continue;
         }
         if (ntypes > 1) in.set_consts(nl, table_.pair(Type[i], Type[j]));
         in.set_pair(nl, d, ri, rj, mi, Mass[j], vi - V[j], wi, W[j], H[k]);
-        lane_k[nl++] = k;
+        lane_k[nl] = k;
+        lane_r[nl++] = i - i0;
         if (nl == L) flush();
       }
     }
     if (nl > 0) flush();
     for (int i = i0; i < i1; ++i) {
-      // Gravity (clump members: on the body) plus i's own entries in entry order.
-      Vec3 fi = Body[i] < 0 ? Mass[i] * g : Vec3{}, tqi{};
-      for (int k = off[i]; k < off[i + 1]; ++k) {
-        const PairScratch::Own& o = s.own[std::size_t(k - k0)];
-        fi += o.f;
-        tqi += o.t;
-      }
-      p_.f[i] = fi;
-      p_.t[i] = tqi;
+      p_.f[i] = acc_f[i - i0];
+      p_.t[i] = acc_t[i - i0];
     }
   }
 }
@@ -212,7 +209,7 @@ void Simulation::dispatch_pair_rows() {
 void Simulation::reduce_rows(bool final_kick) {
   const int n = int(p_.size());
   const double h = 0.5 * cfg_.dt;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1024)
   for (int i = 0; i < n; ++i) {
     Vec3 f = p_.f[i], t = p_.t[i];  // gravity + own entries, from pair_rows
     for (int q = nl_.t_offset[i]; q < nl_.t_offset[i + 1]; ++q) {

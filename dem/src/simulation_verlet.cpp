@@ -24,7 +24,7 @@ namespace {
 double max_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b, int threads) {
   const int n = int(a.size());
   double m2 = 0;  // max is exact: thread-count independent
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : m2)
+#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads) reduction(max : m2)
   for (int i = 0; i < n; ++i) m2 = std::max(m2, norm2(a[i] - b[i]));
   return std::sqrt(m2);
 }

@@ -196,10 +196,6 @@ class Simulation {
   struct PairScratch {  // per thread: one row block of pair_rows_batched
     detail::PairLanes in;
     detail::PairLanesOut out;
-    struct Own {
-      Vec3 f, t;
-    };
-    std::vector<Own> own;  // per entry of the block: i's side
   };
   std::vector<PairScratch> pair_scratch_;
   std::vector<Vec3> x_ref_;   // positions at the last rebuild
