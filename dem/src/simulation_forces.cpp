@@ -103,12 +103,16 @@ void Simulation::pair_rows_batched() {
   const char* BE = bonded_entry_.empty() ? nullptr : bonded_entry_.data();
   const int* Body = p_.body.data();
   const Vec3 g = cfg_.gravity;
-  const int ntypes = table_.num_types();
+  // One particle material: its constants in every lane, set once.
+  int single = -1, nused = 0;
+  for (int t = 0; t < table_.num_types(); ++t)
+    if (type_used_.empty() || type_used_[std::size_t(t)]) single = t, ++nused;
+  const bool per_lane = nused != 1;
   PairScratch& s = pair_scratch_[omp_get_thread_num()];
   detail::PairLanes& in = s.in;
   detail::PairLanesOut& out = s.out;
-  if (ntypes == 1)
-    for (int l = 0; l < L; ++l) in.set_consts(l, table_.pair(0, 0));
+  if (!per_lane)
+    for (int l = 0; l < L; ++l) in.set_consts(l, table_.pair(single, single));
   int lane_k[L], lane_r[L];  // entry and row (within the block) of each lane
   Vec3 acc_f[kRows], acc_t[kRows];  // i's side per row of the block
   int nl = 0;
@@ -157,7 +161,7 @@ void Simulation::pair_rows_batched() {
           if (any_history(h)) h = ContactHistory{};  // §1.5 item 7: reset on separation
           continue;
         }
-        if (ntypes > 1) in.set_consts(nl, table_.pair(Type[i], Type[j]));
+        if (per_lane) in.set_consts(nl, table_.pair(Type[i], Type[j]));
         in.set_pair(nl, d, ri, rj, mi, Mass[j], vi - V[j], wi, W[j], H[k]);
         lane_k[nl] = k;
         lane_r[nl++] = i - i0;
@@ -175,10 +179,17 @@ void Simulation::pair_rows_batched() {
 void Simulation::dispatch_pair_rows() {
   // One law for every type pair (the common case): use a compile-time
   // specialised loop; otherwise the run-time switch inside the kernel.
-  const PairConst& c0 = table_.pair(0, 0);
+  // Only the pairs of particle materials count (a deck's wall-only
+  // material, e.g. steel-steel, never meets in the pair list).
+  const int nt = table_.num_types();
+  auto used = [&](int t) { return type_used_.empty() || type_used_[std::size_t(t)]; };
+  int t0 = 0;
+  while (t0 + 1 < nt && !used(t0)) ++t0;
+  const PairConst& c0 = table_.pair(t0, t0);
   bool uniform = true;
-  for (int a = 0; a < table_.num_types(); ++a)
-    for (int b = 0; b < table_.num_types(); ++b) {
+  for (int a = 0; a < nt; ++a)
+    for (int b = 0; b < nt; ++b) {
+      if (!used(a) || !used(b)) continue;
       const PairConst& c = table_.pair(a, b);
       uniform = uniform && c.normal == c0.normal && c.tangential == c0.tangential &&
                 c.cohesion == c0.cohesion && c.rolling == c0.rolling;

@@ -16,9 +16,11 @@ std::int64_t mesh_key(int m, int t) { return (std::int64_t(m + 1) << 32) | std::
 void Simulation::rebuild() {
   const int n = int(p_.size());
   double rmin = 1e300, rmax = 0;
+  type_used_.assign(std::size_t(table_.num_types()), 0);
   for (int i = 0; i < n; ++i) {
     rmin = std::min(rmin, p_.radius[i]);
     rmax = std::max(rmax, p_.radius[i]);
+    type_used_[std::size_t(p_.type[i])] = 1;
   }
   // Default skin r_min/2 (= d/4; 2 mm for 4 mm spheres): against 0.2 r_min
   // it halves the rebuilds of a bed cut by a fast blade for a few more

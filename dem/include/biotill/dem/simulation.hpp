@@ -99,7 +99,11 @@ class Simulation {
 
   const Particles& particles() const { return p_; }
   /// Mutable access for initial conditions; marks the forces as stale.
-  Particles& particles_mutable() { forces_valid_ = false; return p_; }
+  Particles& particles_mutable() {
+    forces_valid_ = false;
+    type_used_.clear();  // materials may change: every pair counts until the next rebuild
+    return p_;
+  }
   /// Current index of a particle id (indices change when reordering).
   int index_of(std::int64_t id) const { return index_of_id_.at(id); }
 
@@ -198,6 +202,7 @@ class Simulation {
     detail::PairLanesOut out;
   };
   std::vector<PairScratch> pair_scratch_;
+  std::vector<char> type_used_;  // per material: a particle of it exists (set at each rebuild)
   std::vector<Vec3> x_ref_;   // positions at the last rebuild
   std::vector<Vec3> x_cref_;  // positions at the last wall-candidate search
   double cand_excess_ = 0;    // max |x_cref_ - x_ref_|, m
