@@ -13,13 +13,14 @@
 # for both). Both use the deck's neighbour skin (0.25 x the diameter, 2 mm)
 # and rebuild when a particle has moved half of it (LIGGGHTS: neighbor 0.002
 # bin, neigh_modify delay 0 = check every step).
+# SKIN_MM sets the skin of the timed run for both (the settling keeps 2 mm).
 # Prints particle-steps/s of each engine (run loop only: biotill's time loop,
 # LIGGGHTS' "Loop time"), the mean torque about the shaft and the bed's
 # kinetic energy with their sd over the run, and last `ratio <biotill/liggghts>`.
 #
 # Usage: bench/liggghts_side_by_side.sh [BUILD_DIR] [OUT_DIR]
 # Env: N (60000) STEPS (2500) SETTLE_TIME (0.8 s) RPM (240) DEPTH_MM (100)
-#      THREADS (2) NP (2); smoke test: N=3000 STEPS=200 SETTLE_TIME=0.3
+#      THREADS (2) NP (2) SKIN_MM (2: neighbour skin of the timed run, both engines); smoke test: N=3000 STEPS=200 SETTLE_TIME=0.3
 #      (a thin bed: the tip depth is then capped at 80 % of the bed height).
 # Needs: BUILD_DIR/biotill, liggghts + mpirun (scripts/install-deps.sh), python3.
 set -euo pipefail
@@ -32,6 +33,7 @@ RPM=${RPM:-240}
 DEPTH_MM=${DEPTH_MM:-100}
 THREADS=${THREADS:-2}
 NP=${NP:-2}
+SKIN_MM=${SKIN_MM:-2}
 BIN=$(cd "$BUILD" && pwd)/biotill
 [ -x "$BIN" ] || { echo "no $BIN: build biotill first" >&2; exit 2; }
 command -v liggghts >/dev/null || { echo "no liggghts on PATH (scripts/install-deps.sh)" >&2; exit 2; }
@@ -113,7 +115,9 @@ print(f"{surface:.6f} {surface + R - depth:.6f} {depth:.6f}")
 PY
 )
 DURATION=$(python3 -c "print($STEPS * 1e-4)")
-{ cat laws.yaml; cat <<EOF
+# The run's neighbour skin (SKIN_MM; the settling deck keeps 2 mm).
+SKIN=$(python3 -c "print($SKIN_MM * 1e-3)")
+{ sed "s/neighbour: {skin: 0.002}/neighbour: {skin: $SKIN}/" laws.yaml; cat <<EOF
 duration: $DURATION
 threads: $THREADS
 outputs: {timeseries_interval: 0.001}

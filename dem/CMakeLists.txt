@@ -54,9 +54,17 @@ biotill_add_library(dem
   DEPS biotill_common biotill_geometry Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # yaml-cpp only in src/deck/ (decks); not exposed by any public header.
 target_link_libraries(biotill_dem PRIVATE yaml-cpp)
-# sqrt and friends without errno: lets the contact kernel use the hardware
-# square root inline; results are bitwise unchanged (no -ffast-math).
-target_compile_options(biotill_dem PRIVATE -fno-math-errno)
+# -fno-math-errno (below): sqrt and friends without errno let the contact
+# kernel use the hardware square root inline; results are bitwise unchanged
+# (no -ffast-math).
 # No FMA contraction: the SIMD pair batch (detail/pair_batch.hpp) and the
 # scalar contact kernel must round identically (bitwise equal results).
-target_compile_options(biotill_dem PRIVATE -ffp-contract=off -march=native)
+# -march=native (BIOTILL_NATIVE, default ON): the batch's 8 lanes in AVX-512 /
+# AVX2 registers; turn it off to build binaries for another machine.
+option(BIOTILL_NATIVE "Compile the DEM engine for this machine's CPU (-march=native)" ON)
+set(BIOTILL_DEM_FP_FLAGS -ffp-contract=off -fno-math-errno)
+if(BIOTILL_NATIVE)
+  list(APPEND BIOTILL_DEM_FP_FLAGS -march=native)
+endif()
+set(BIOTILL_DEM_FP_FLAGS ${BIOTILL_DEM_FP_FLAGS} PARENT_SCOPE)
+target_compile_options(biotill_dem PRIVATE ${BIOTILL_DEM_FP_FLAGS})

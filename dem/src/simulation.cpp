@@ -173,8 +173,11 @@ double Simulation::potential_energy() const {
 
 std::size_t Simulation::num_contacts() const {
   std::size_t c = 0;
-  for (std::size_t k = 0; k < pair_force_.size(); ++k)
-    if (norm2(pair_force_[nl_.t_pos[k]].f) != 0 || any_history(nl_.hist[k])) ++c;
+  if (pair_contacts_ >= 0)
+    c = std::size_t(pair_contacts_);
+  else
+    for (std::size_t k = 0; k < pair_force_.size(); ++k)
+      if (norm2(pair_force_[nl_.t_pos[k]].f) != 0 || any_history(nl_.hist[k])) ++c;
   for (int s : slot_count_) c += std::size_t(s);
   return c;
 }

@@ -36,6 +36,7 @@ void Simulation::pair_rows() {
   const char* BE = bonded_entry_.empty() ? nullptr : bonded_entry_.data();
   const int* Body = p_.body.data();
   const Vec3 g = cfg_.gravity;
+  long touching = 0;
 #pragma omp for schedule(dynamic, 256) nowait
   for (int i = 0; i < n; ++i) {
     const Vec3 xi = X[i], vi = Vv[i], wi = W[i];
@@ -64,6 +65,7 @@ void Simulation::pair_rows() {
       ContactInput in{(1.0 / r) * d, rsum - r, r, ri, rj, mi, Mass[j], vi - Vv[j], wi, W[j]};
       ContactOutput o;
       if (compute_contact_t<kN, kT, kC, kR>(table_.pair(ti, Type[j]), in, dt, h, o)) {
+        ++touching;
         pf = {o.f, o.tj};
         fi += o.f;
         tqi += o.ti;
@@ -75,6 +77,8 @@ void Simulation::pair_rows() {
     p_.f[i] = fi;
     p_.t[i] = tqi;
   }
+#pragma omp atomic
+  pair_contacts_ += touching;
 }
 
 // The same worksharing loop for Hertz + history laws, in SIMD batches
@@ -116,6 +120,7 @@ void Simulation::pair_rows_batched() {
   int lane_k[L], lane_r[L];  // entry and row (within the block) of each lane
   Vec3 acc_f[kRows], acc_t[kRows];  // i's side per row of the block
   int nl = 0;
+  long touching = 0;
   auto flush = [&] {
     if (nl < L) in.pad_from(nl - 1);
     detail::pair_lanes<kC, kR>(in, dt, out);
@@ -137,6 +142,7 @@ void Simulation::pair_rows_batched() {
       h.shear.x = o[O::SX][l], h.shear.y = o[O::SY][l], h.shear.z = o[O::SZ][l];
       h.roll.x = o[O::MX][l], h.roll.y = o[O::MY][l], h.roll.z = o[O::MZ][l];
       h.plastic = 0;
+      touching += long(o[O::TOUCH][l]);
     }
     nl = 0;
   };
@@ -174,6 +180,8 @@ void Simulation::pair_rows_batched() {
       p_.t[i] = acc_t[i - i0];
     }
   }
+#pragma omp atomic
+  pair_contacts_ += touching;
 }
 
 void Simulation::dispatch_pair_rows() {
@@ -263,6 +271,7 @@ void Simulation::compute_forces(bool final_kick) {
   const int nb = (n + kWallBlock - 1) / kWallBlock;
   wall_part_.assign(std::size_t(nb) * nw, Vec3{});  // capacity kept: no allocation per step
   if (int(pair_scratch_.size()) < cfg_.threads) pair_scratch_.resize(std::size_t(cfg_.threads));
+  pair_contacts_ = 0;  // counted by the pair loops (integer sums: thread-count free)
   int failed = 0;
   std::string failure;
   // One parallel region per force pass (a barrier between the loops that

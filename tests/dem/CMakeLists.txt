@@ -35,7 +35,7 @@ biotill_add_test(test_dem_repose
 biotill_add_test(test_dem_pair_batch
   SOURCES test_pair_batch.cpp
   DEPS biotill_dem)
-target_compile_options(test_dem_pair_batch PRIVATE -ffp-contract=off -march=native -fno-math-errno)
+target_compile_options(test_dem_pair_batch PRIVATE ${BIOTILL_DEM_FP_FLAGS})
 # LIGGGHTS 3.8 export and runner (the runs skip without liggghts on PATH).
 biotill_add_test(test_dem_liggghts
   SOURCES test_liggghts.cpp

@@ -202,7 +202,8 @@ class Simulation {
     detail::PairLanesOut out;
   };
   std::vector<PairScratch> pair_scratch_;
-  std::vector<char> type_used_;  // per material: a particle of it exists (set at each rebuild)
+  std::vector<char> type_used_;
+  long pair_contacts_ = -1;  // touching pairs of the last force pass (-1: unknown, count from the buffers)  // per material: a particle of it exists (set at each rebuild)
   std::vector<Vec3> x_ref_;   // positions at the last rebuild
   std::vector<Vec3> x_cref_;  // positions at the last wall-candidate search
   double cand_excess_ = 0;    // max |x_cref_ - x_ref_|, m

@@ -59,9 +59,10 @@ struct PairLanes {
 };
 
 /// Results per lane: force on i (minus that on j), torques on i and j, the
-/// new history (zero for a lane whose overlap is not positive).
+/// new history (zero for a lane whose overlap is not positive), TOUCH = 1 for
+/// a lane in contact, else 0.
 struct PairLanesOut {
-  enum Field : int { FX, FY, FZ, TIX, TIY, TIZ, TJX, TJY, TJZ, SX, SY, SZ, MX, MY, MZ, kFields };
+  enum Field : int { FX, FY, FZ, TIX, TIY, TIZ, TJX, TJY, TJZ, SX, SY, SZ, MX, MY, MZ, TOUCH, kFields };
   alignas(64) double v[kFields][kPairLanes];
   Vec3 f(int l) const { return {v[FX][l], v[FY][l], v[FZ][l]}; }
   Vec3 ti(int l) const { return {v[TIX][l], v[TIY][l], v[TIZ][l]}; }
@@ -215,6 +216,9 @@ BIOTILL_DEM_FLATTEN inline void pair_lanes(const PairLanes& in, double dt, PairL
   st(O::TJX, Tj.x), st(O::TJY, Tj.y), st(O::TJZ, Tj.z);
   st(O::SX, xi.x), st(O::SY, xi.y), st(O::SZ, xi.z);
   st(O::MX, M.x), st(O::MY, M.y), st(O::MZ, M.z);
+  VD in_contact(0.0);
+  where(touching, in_contact) = VD(1.0);
+  st(O::TOUCH, in_contact);
 }
 
 }  // namespace biotill::dem::detail
