@@ -358,6 +358,15 @@ LiggghtsCase export_liggghts(const Deck& d, const fs::path& dir, const LiggghtsE
   // LIGGGHTS refuses E outside [5e6, 1e9] Pa in SI unless told.
   if (emax > 1e9) s += "hard_particles yes\n";
   if (emin < 5e6) s += "soft_particles yes\n";
+  // MPI grid along the particles' longest extent: LIGGGHTS' default splits
+  // the longest side of the box, often the empty height above a soil bed,
+  // which leaves one process with nearly every particle.
+  if (p.size() > 0) {
+    Bounds pb;
+    for (std::size_t i = 0; i < p.size(); ++i) pb.add(p.x[i], p.radius[i]);
+    const Vec3 pe = pb.hi - pb.lo;
+    s += pe.x >= pe.y && pe.x >= pe.z ? "processors * 1 1\n" : pe.y >= pe.z ? "processors 1 * 1\n" : "processors 1 1 *\n";
+  }
   s += "read_data " + c.data + "\n";
   s += fmt::format("neighbor {} bin\nneigh_modify delay 0\n", num(skin));
   s += "fix m_youngsModulus all property/global youngsModulus peratomtype";

@@ -119,6 +119,8 @@ insertions:
   EXPECT_NE(s.find("coefficientRestitution peratomtypepair 2 0.22 0.35999999999999999 0.35999999999999999 0.5\n"),
             std::string::npos);
   EXPECT_NE(s.find("timestep 0.0001\n"), std::string::npos);
+  // Particles fill 0.28 x 0.06 x 0.04 m of a 0.3 m tall box: MPI processes along x, not z.
+  EXPECT_NE(s.find("processors * 1 1\nread_data"), std::string::npos) << s;
   EXPECT_NE(s.find("fix plane5 all wall/gran model hertz"), std::string::npos);  // six box planes
   EXPECT_NE(s.find("primitive type 2 zplane 0.29999999999999999"), std::string::npos);
   EXPECT_NE(s.find("mesh/surface/stress file paddle.stl type 2 reference_point 0.14999999999999999 0.040000000000000001 "
