@@ -28,7 +28,6 @@ std::string csv_text(const std::string& s) {
   return o + "\"";
 }
 
-double shortfall(double meas, double sim) { return 100 * (meas - sim) / meas; }
 
 std::vector<std::pair<std::string, std::vector<double>>> numeric_factors(const MeasuredData& d) {
   std::vector<std::pair<std::string, std::vector<double>>> out;
