@@ -28,7 +28,6 @@ std::string csv_text(const std::string& s) {
   return o + "\"";
 }
 
-
 std::vector<std::pair<std::string, std::vector<double>>> numeric_factors(const MeasuredData& d) {
   std::vector<std::pair<std::string, std::vector<double>>> out;
   auto add = [&](const std::string& name, auto get) {
