@@ -132,6 +132,7 @@ void Simulation::save_state(std::ostream& out) const {
 
 void Simulation::load_state(std::istream& in, const std::string& source) {
   pair_contacts_ = -1;  // the restored buffers, not a force pass of this object, say who touches
+  type_used_.clear();   // every material pair counts for the law dispatch until the next rebuild
   auto bad = [&](const std::string& what) -> void { throw InputError(source + ": " + what); };
   char head[8 + 4 * 7 + 16];
   in.read(head, sizeof(head));
