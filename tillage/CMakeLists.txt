@@ -22,6 +22,7 @@ biotill_add_library(tillage
     src/rotary_report.cpp
     src/rotary_write.cpp
     src/rotary_plots.cpp
+    src/rotary_liggghts.cpp
     src/blade_regions.cpp
     src/vtk_recorder.cpp
     src/calib_util.cpp

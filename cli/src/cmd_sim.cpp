@@ -15,6 +15,7 @@
 #include "biotill/dem/liggghts_run.hpp"
 #include "biotill/dem/run.hpp"
 #include "commands.hpp"
+#include "engine_args.hpp"
 
 namespace biotill::cli {
 
@@ -52,18 +53,17 @@ struct SimArgs {
   bool resume = false;
   int threads = 0;
   long steps = -1;
-  std::string engine = "bundled";
-  int np = 1;
+  EngineArgs engine;
 };
 
 int run_in_liggghts(const SimArgs& a, const dem::Deck& deck) {
   if (a.resume || a.steps >= 0)
     throw InputError("sim --engine liggghts: --resume and --steps apply to the bundled engine only");
   dem::LiggghtsRunOptions o;
-  o.np = a.np;
+  o.np = a.engine.np;
   o.particles_csv = deck.outputs.particles_csv;
   for (const auto& m : deck.meshes) o.mesh_names.push_back(std::filesystem::path(m.file).stem().string());
-  info(fmt::format("{}: LIGGGHTS 3.8, {} process{}, dt = {:.3g} s, {} steps", deck.path, a.np, a.np > 1 ? "es" : "",
+  info(fmt::format("{}: LIGGGHTS 3.8, {} process{}, dt = {:.3g} s, {} steps", deck.path, a.engine.np, a.engine.np > 1 ? "es" : "",
                    deck.dt_s, std::llround(deck.duration_s / deck.dt_s)));
   const dem::LiggghtsRunSummary s = dem::run_liggghts(deck, a.out, o);
   for (const auto& n : s.notes) warn(n);
@@ -86,14 +86,12 @@ Runner setup_sim(CLI::App& sub) {
                  "Pause after this many steps of this call (-1: run to the deck's duration), writing a checkpoint "
                  "there; continue with --resume")
       ->check(CLI::Range(-1L, 1L << 50));
-  sub.add_option("--engine", a->engine, "bundled (biotill's solver) or liggghts (LIGGGHTS 3.8 under mpirun)")
-      ->check(CLI::IsMember({"bundled", "liggghts"}));
-  sub.add_option("--np", a->np, "LIGGGHTS MPI processes (--engine liggghts)")->check(CLI::PositiveNumber);
+  add_engine_options(sub, a->engine);
   return [a]() -> int {
     const dem::Deck deck = dem::load_deck(a->deck);
     for (const auto& w : deck.warnings) warn(w);
-    if (a->engine == "liggghts") return run_in_liggghts(*a, deck);
-    if (a->np != 1) throw InputError("sim: --np applies to --engine liggghts; use --threads for the bundled engine");
+    if (a->engine.liggghts()) return run_in_liggghts(*a, deck);
+    check_bundled_np(a->engine, "sim", "use --threads for the bundled engine");
     std::unique_ptr<dem::Simulation> sim = dem::build_simulation(deck);
     sim->set_threads(a->threads > 0 ? a->threads : deck.threads);
 

@@ -2,6 +2,8 @@
 // (tillage/soil_bin.hpp, tillage/rotary.hpp): bed from the cache or prepared
 // and cached, rotary run, CSVs, summary.json, PNG plots and VTK in --out (SI
 // units; the depth option in mm). Options may come from a YAML deck.
+// --engine liggghts --np N runs the same case in LIGGGHTS 3.8 under mpirun
+// (tillage/rotary_liggghts.hpp) into the same torque outputs.
 #include <fmt/format.h>
 
 #include <cstdlib>
@@ -14,8 +16,10 @@
 #include "biotill/common/error.hpp"
 #include "biotill/dem/run.hpp"
 #include "biotill/tillage/rotary.hpp"
+#include "biotill/tillage/rotary_liggghts.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 #include "commands.hpp"
+#include "engine_args.hpp"
 #include "soil_bin_args.hpp"
 #include "till_deck.hpp"
 
@@ -30,6 +34,7 @@ struct TillArgs {
   bool no_cache = false;
   int threads = 1, wall_slots = 16, blade_count = 1, per_flange = 1, steady = 1, vtk_frames = 20;
   std::uint64_t seed = 1;
+  EngineArgs engine;
 };
 
 Runner setup_till(CLI::App& sub) {
@@ -42,7 +47,9 @@ Runner setup_till(CLI::App& sub) {
   sub.add_option("--rpm", a->rpm, "Shaft speed, rev/min")->capture_default_str()->check(CLI::PositiveNumber);
   sub.add_option("--speed", a->speed, "Forward speed, m/s")->capture_default_str()->check(CLI::PositiveNumber);
   sub.add_option("--depth", a->depth_mm, "Tillage depth below the surface, mm")->capture_default_str();
-  sub.add_option("--soil", a->soil, "Soil preset (yrd-loam, tobacco-clay, sandy-loam-stones, xinjiang-sand)")
+  sub.add_option("--soil", a->soil,
+                 "Soil preset (yrd-loam, tobacco-clay, sandy-loam-stones, xinjiang-sand, hm-cohesive-loam; only "
+                 "hm-cohesive-loam runs in --engine liggghts)")
       ->capture_default_str();
   sub.add_option("--scale", a->scale, "quick (larger particles, small bin) or paper")->capture_default_str();
   sub.add_option("--rotation", a->rotation, "forward (down-cut) or reverse")->capture_default_str();
@@ -74,9 +81,10 @@ Runner setup_till(CLI::App& sub) {
   sub.add_option("--vtk-frames", a->vtk_frames, "VTK snapshots (soil + blade) over the run into OUT/vtk; 0: none")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  add_engine_options(sub, a->engine);
   sub.add_option("--out", a->out,
                  "Output folder: timeseries.csv, torque_vs_angle.csv, disturbed_profiles.csv, blade_wear.csv, "
-                 "summary.json, PNG plots, vtk/ (required, here or in the deck)");
+                 "summary.json, PNG plots, vtk/; liggghts/ with --engine liggghts (required, here or in the deck)");
   CLI::App* app = &sub;
   return [a, app]() -> int {
     if (!a->deck.empty()) apply_till_deck(*app, a->deck, {"blade", "cache", "out"});
@@ -122,7 +130,10 @@ Runner setup_till(CLI::App& sub) {
     rs.rotation = tillage::rotation_from_name(a->rotation);
     rs.threads = a->threads;
     const std::filesystem::path cache = bed_cache_dir(a->cache, a->no_cache);
-    tillage::plan_rotary(tillage::planned_bed(bs), rs);  // input errors before the (long) bed preparation
+    check_bundled_np(a->engine, "till", "use --threads for the bundled engine");
+    // Input errors (and laws LIGGGHTS cannot reproduce) before the (long) bed preparation.
+    tillage::plan_rotary(tillage::planned_bed(bs), rs);
+    if (a->engine.liggghts()) tillage::check_rotary_liggghts(tillage::planned_bed(bs), rs);
     info(fmt::format("preparing the {} bed ({} scale){}", a->soil, a->scale,
                      cache.empty() ? "" : ", cache " + cache.string()));
     const tillage::SoilBed bed = tillage::prepare_bed(bs, cache);
@@ -132,17 +143,27 @@ Runner setup_till(CLI::App& sub) {
     for (const auto& w : plan.warnings) warn(w);
     info(fmt::format("running {:.3g} s of tillage ({} steps), lambda = {:.2f}, bite {:.0f} mm", plan.t_end,
                      std::llround(plan.t_end / plan.dt), plan.speed_ratio, 1e3 * plan.bite_length));
-    if (a->vtk_frames > 0) {
+    if (a->vtk_frames > 0 && !a->engine.liggghts()) {
       rs.vtk_dir = std::filesystem::path(a->out) / "vtk";
       rs.vtk_every = std::max<long>(1, plan.steps / a->vtk_frames);
     }
-    const tillage::RotaryResult r = tillage::run_rotary(bed, rs);
+    tillage::RotaryResult r;
+    if (a->engine.liggghts()) {
+      info(fmt::format("LIGGGHTS 3.8, {} process{}, case in {}", a->engine.np, a->engine.np > 1 ? "es" : "",
+                       (std::filesystem::path(a->out) / "liggghts" / "liggghts").string()));
+      tillage::RotaryLiggghtsOptions lo;
+      lo.np = a->engine.np;
+      r = tillage::run_rotary_liggghts(bed, rs, a->out, lo);
+      for (const auto& n : r.engine_notes) warn("not from LIGGGHTS: " + n);
+    } else {
+      r = tillage::run_rotary(bed, rs);
+    }
     const auto plots = tillage::write_rotary(a->out, r, rs, bed);
     std::cout << fmt::format(
         "{} in {} ({}, {} rpm, {} m/s, {} mm): mean torque {:.3f} N m ({:.3f} N m per blade), peak {:.3f} N m, "
-        "power {:.1f} W; {} particles, {:.0f} s\n",
+        "power {:.1f} W; {} particles, {:.0f} s ({})\n",
         rs.blade_name, a->soil, a->scale, a->rpm, a->speed, a->depth_mm, r.mean_drive_torque,
-        r.mean_drive_torque / rs.blade_count, r.peak_drive_torque, r.mean_power, r.particles, r.wall_s);
+        r.mean_drive_torque / rs.blade_count, r.peak_drive_torque, r.mean_power, r.particles, r.wall_s, r.engine);
     std::cout << "results: " << (std::filesystem::path(a->out) / "summary.json").string() << "\nplots:";
     for (const auto& p : plots) std::cout << " " << p.string();
     std::cout << "\n";

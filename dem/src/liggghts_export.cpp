@@ -419,8 +419,23 @@ LiggghtsCase export_liggghts(const Deck& d, const fs::path& dir, const LiggghtsE
     const Vec3 pivot = m.rotates ? m.rotation_point : Vec3{};
     const Vec3 axis = m.rotates ? (1.0 / norm(m.rotation_axis)) * m.rotation_axis : Vec3{0, 0, 1};
     c.mesh_axes.push_back(axis);
-    s += fmt::format("fix {} all mesh/surface/stress file {} type {} reference_point {} {} {}\n", id,
-                     c.mesh_files[k], d.material_index(m.material) + 1, num(pivot.x), num(pivot.y), num(pivot.z));
+    // Coplanar test: LIGGGHTS' default is MeshWall's (cos ~ 1 - 1e-5); another
+    // one goes in as `curvature <deg>` (LIGGGHTS takes cos of it, (0, 60] deg).
+    // With it LIGGGHTS also refuses any triangle with an interior angle below
+    // that angle (SurfaceMesh::qualityCheck, aborting without a message on
+    // 3.8): `curvature_tolerant yes` makes that a warning; the coplanar test
+    // is unchanged, and MeshWall has no such check.
+    std::string curv;
+    if (m.curvature_cos != DeckMesh{}.curvature_cos) {
+      const double deg = std::acos(std::clamp(m.curvature_cos, -1.0, 1.0)) * 180 / M_PI;
+      if (!(deg > 0 && deg <= 60))
+        refuse(d, fmt::format("meshes[{}] ('{}'): coplanar angle {} deg; LIGGGHTS' curvature takes (0, 60] deg", k,
+                              m.file, deg));
+      curv = " curvature " + num(deg) + " curvature_tolerant yes";
+    }
+    s += fmt::format("fix {} all mesh/surface/stress file {} type {}{} reference_point {} {} {}\n", id,
+                     c.mesh_files[k], d.material_index(m.material) + 1, curv, num(pivot.x), num(pivot.y),
+                     num(pivot.z));
     wall_meshes += " " + id;
   }
   if (!d.meshes.empty())

@@ -46,6 +46,49 @@ std::string mm(double m) {
 }
 }  // namespace
 
+namespace detail {
+
+double rotary_front_wall_x(const RotaryResult& r) { return r.start_x - 2 * r.radius - 1.0; }
+
+std::vector<dem::Vec3> rotary_blade_vertices(const RotarySpec& s, const RotaryResult& r, const BinSize& b) {
+  // Blade mesh in m, tip forward at shaft height at t = 0 (phase 0).
+  const geometry::Box box = geometry::bounding_box(s.blade_mm);
+  const auto [ca, sa] = tip_forward_rotation(s.blade_mm);
+  std::vector<dem::Vec3> v;
+  v.reserve(s.blade_mm.vertices.size());
+  const double yc = 0.5 * (box.min[1] + box.max[1]) * 1e-3;
+  for (const auto& p : s.blade_mm.vertices) {
+    const double x = p[0] * 1e-3, y = p[1] * 1e-3, z = p[2] * 1e-3;
+    v.push_back({r.start_x + x * ca + z * sa, 0.5 * b.width + (y - yc), r.shaft_height - x * sa + z * ca});
+  }
+  return v;
+}
+
+void rotary_zone(SoilTrack& tr, const RotarySpec& s, const RotaryResult& r, const SoilBed& bed) {
+  const geometry::Box box = geometry::bounding_box(s.blade_mm);
+  const BinSize& b = bed.size;
+  const double rnom = bed.preset.nominal_radius;
+  const double half_w = 0.5 * (box.max[1] - box.min[1]) * 1e-3 + 2 * rnom;
+  tr.zone_lo = {r.cut_x_lo, 0.5 * b.width - half_w, b.depth - s.depth};
+  tr.zone_hi = {r.cut_x_hi, 0.5 * b.width + half_w, b.depth};
+}
+
+void rotary_window_means(RotaryResult& r) {
+  double n = 0;
+  for (const auto& q : r.series) {
+    if (q.t < r.t_steady || q.t > r.t_end) continue;  // the window of torque_stats
+    n += 1;
+    r.mean_drive_torque += q.drive_torque;
+    r.mean_fx += q.fx, r.mean_fy += q.fy, r.mean_fz += q.fz;
+    r.peak_drive_torque = std::max(r.peak_drive_torque, q.drive_torque);
+  }
+  if (n == 0) throw NumericalError("rotary test: no samples in the steady window; lower sample_every");
+  r.mean_drive_torque /= n, r.mean_fx /= n, r.mean_fy /= n, r.mean_fz /= n;
+  r.mean_power = r.mean_drive_torque * std::abs(r.omega);
+}
+
+}  // namespace detail
+
 Rotation rotation_from_name(const std::string& name) {
   if (name == "forward") return Rotation::forward;
   if (name == "reverse") return Rotation::reverse;
@@ -259,7 +302,6 @@ void finish_track(SoilTrack& tr, const dem::Simulation& sim) {
 RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   RotaryResult r = plan_rotary(bed, s);
   const BinSize& b = bed.size;
-  const geometry::Box box = geometry::bounding_box(s.blade_mm);
   const double sign = r.omega > 0 ? 1.0 : -1.0;
   const auto wall0 = std::chrono::steady_clock::now();
 
@@ -271,18 +313,9 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   // The plane is moved far behind the start (the bed's front face is free).
   for (std::size_t k = 0; k < sim->num_planes(); ++k) {
     dem::PlaneWall& pl = sim->plane(int(k));
-    if (pl.normal.x > 0.999 && std::abs(pl.point.x) < 1e-12) pl.point.x = r.start_x - 2 * r.radius - 1.0;
+    if (pl.normal.x > 0.999 && std::abs(pl.point.x) < 1e-12) pl.point.x = detail::rotary_front_wall_x(r);
   }
-  // Blade mesh in m, tip forward at shaft height at t = 0 (phase 0).
-  const auto [ca, sa] = tip_forward_rotation(s.blade_mm);
-  std::vector<dem::Vec3> v;
-  v.reserve(s.blade_mm.vertices.size());
-  const double yc = 0.5 * (box.min[1] + box.max[1]) * 1e-3;
-  for (const auto& p : s.blade_mm.vertices) {
-    const double x = p[0] * 1e-3, y = p[1] * 1e-3, z = p[2] * 1e-3;
-    v.push_back({r.start_x + x * ca + z * sa, 0.5 * b.width + (y - yc), r.shaft_height - x * sa + z * ca});
-  }
-  dem::MeshWall mesh(std::move(v), s.blade_mm.triangles, bed.preset.tool_material, s.mesh_curvature_cos);
+  dem::MeshWall mesh(detail::rotary_blade_vertices(s, r, b), s.blade_mm.triangles, bed.preset.tool_material, s.mesh_curvature_cos);
   const double omega = r.omega, vel = s.speed;
   mesh.set_rotation({r.start_x, 0.5 * b.width, r.shaft_height}, {0, 1, 0}, [omega](double) { return omega; });
   mesh.set_translation([vel](double) { return dem::Vec3{vel, 0, 0}; });
@@ -294,10 +327,7 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   // Disturbance-intensity zone: the furrow stretch cut in the steady window.
   SoilTrack& tr = r.soil;
   init_track(tr, *sim, bed);
-  const double rnom = bed.preset.nominal_radius;
-  const double half_w = 0.5 * (box.max[1] - box.min[1]) * 1e-3 + 2 * rnom;
-  tr.zone_lo = {r.cut_x_lo, 0.5 * b.width - half_w, b.depth - s.depth};
-  tr.zone_hi = {r.cut_x_hi, 0.5 * b.width + half_w, b.depth};
+  detail::rotary_zone(tr, s, r, bed);
   double zone_sum = 0, zone_n = 0;
   long zone_samples = 0;
 
@@ -342,17 +372,7 @@ RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& s) {
   for (std::size_t t = 0; t < r.triangle_wear_m3.size(); ++t) r.triangle_wear_m3[t] = m.loads().wear_volume(int(t));
   vtk.finish();
   r.vtk_frames = vtk.frames();
-  double n = 0;
-  for (const auto& q : r.series) {
-    if (q.t < r.t_steady || q.t > r.t_end) continue;  // the window of torque_stats
-    n += 1;
-    r.mean_drive_torque += q.drive_torque;
-    r.mean_fx += q.fx, r.mean_fy += q.fy, r.mean_fz += q.fz;
-    r.peak_drive_torque = std::max(r.peak_drive_torque, q.drive_torque);
-  }
-  if (n == 0) throw NumericalError("rotary test: no samples in the steady window; lower sample_every");
-  r.mean_drive_torque /= n, r.mean_fx /= n, r.mean_fy /= n, r.mean_fz /= n;
-  r.mean_power = r.mean_drive_torque * std::abs(r.omega);
+  detail::rotary_window_means(r);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

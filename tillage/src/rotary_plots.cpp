@@ -61,7 +61,10 @@ std::vector<std::filesystem::path> write_rotary_plots(const std::filesystem::pat
     out.push_back(dir / "three_axis.png");
     plot::write_png(f, out.back());
   }
-  {
+  if (!rep.particle_tracks) {
+    std::error_code e;
+    std::filesystem::remove(dir / "disturbed_profiles.png", e);  // no stale plot of an earlier run
+  } else {
     plot::Figure f;
     f.title = "Disturbed soil profiles (seed 000 Fig. 14)";
     f.xlabel = "position along the profile (mm)";

@@ -101,6 +101,14 @@ RotaryReport report_rotary(const RotaryResult& r, const RotarySpec& spec, const 
   rep.specific_energy_J_m3 = specific_energy_J_per_m3(rep.power_W, spec.speed, rep.tilled_width_m * spec.depth);
 
   const SoilTrack& tr = r.soil;
+  rep.particle_tracks = r.particle_tracks;
+  rep.triangle_region = classify_blade_regions(spec.blade_mm);
+  rep.wear_tracked = r.triangle_wear_m3.size() == rep.triangle_region.size();
+  if (!r.particle_tracks) {
+    // Only the start and end positions (another engine): the mixing index.
+    if (tr.x_final.size() == tr.x0.size()) rep.mixing = tilled_mixing(tr, r, spec, bed, opt.mixing_zones, rep.notes);
+    return rep;
+  }
   const double rnom = bed.preset.nominal_radius;
   std::vector<dem::Vec3> vmax(tr.max_speed.size());
   for (std::size_t i = 0; i < vmax.size(); ++i) vmax[i] = {tr.max_speed[i], 0, 0};
@@ -133,8 +141,7 @@ RotaryReport report_rotary(const RotaryResult& r, const RotarySpec& spec, const 
       links.push_back({tr.bond_ids[k][0], tr.bond_ids[k][1], tr.bond_intact[k] != 0});
     rep.fragmentation = fragmentation(ids, tr.x_final, tr.radius, tr.mass, links);
   }
-  rep.triangle_region = classify_blade_regions(spec.blade_mm);
-  if (r.triangle_wear_m3.size() == rep.triangle_region.size())
+  if (rep.wear_tracked)
     rep.wear = wear_by_region(r.triangle_wear_m3, rep.triangle_region);
   else
     rep.notes.push_back("wear per region not computed: the run tracked no per-triangle wear");
@@ -185,17 +192,20 @@ Summary rotary_summary(const RotaryReport& rep, const RotaryResult& r, const Rot
   sum.add("power", rep.power_W, "W");
   sum.add("tilled_width", rep.tilled_width_m, "m");
   sum.add("specific_energy", rep.specific_energy_J_m3, "J/m^3");
-  add_metric(sum, "disturbed_longitudinal", rep.longitudinal);
-  add_metric(sum, "disturbed_cross_section", rep.cross_section);
-  sum.add("disturbed_cross_section_x", rep.cross_section_x_m, "m");
-  add_metric(sum, "soil_thrown", rep.thrown);
-  sum.add("soil_thrown_plane_z", r.soil.throw_plane_z, "m");
-  add_metric(sum, "disturbance", rep.intensity);
+  if (rep.particle_tracks) {
+    add_metric(sum, "disturbed_longitudinal", rep.longitudinal);
+    add_metric(sum, "disturbed_cross_section", rep.cross_section);
+    sum.add("disturbed_cross_section_x", rep.cross_section_x_m, "m");
+    add_metric(sum, "soil_thrown", rep.thrown);
+    sum.add("soil_thrown_plane_z", r.soil.throw_plane_z, "m");
+    add_metric(sum, "disturbance", rep.intensity);
+  }
   if (rep.mixing) add_metric(sum, "mixing", *rep.mixing);
   if (rep.fragmentation) add_metric(sum, "fragmentation", *rep.fragmentation);
-  if (rep.wear.total_m3 > 0 || !rep.triangle_region.empty()) add_metric(sum, "wear", rep.wear);
+  if (rep.wear_tracked && (rep.wear.total_m3 > 0 || !rep.triangle_region.empty())) add_metric(sum, "wear", rep.wear);
   for (const auto& w : r.warnings) sum.add_warning(w);
   for (const auto& n : rep.notes) sum.add_warning(n);
+  sum.set_engine(r.engine, r.engine_notes);
   return sum;
 }
 

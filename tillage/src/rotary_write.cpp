@@ -35,20 +35,34 @@ std::vector<std::filesystem::path> write_rotary(const std::filesystem::path& dir
   for (const auto& b : rep.torque_angle) rows.push_back({b.angle_lo_rad, b.angle_hi_rad, b.mean_torque_Nm, double(b.samples)});
   write_numeric_csv(dir / "torque_vs_angle.csv", {"angle_lo_rad", "angle_hi_rad", "mean_drive_torque_Nm", "samples"},
                     rows, {what, "angle 0: blade tip forward at shaft height; steady window only"});
-  rows.clear();
-  for (int p = 0; p < 2; ++p) {
-    const DisturbedProfile& d = p == 0 ? rep.longitudinal : rep.cross_section;
-    for (std::size_t k = 0; k < d.u_m.size(); ++k) rows.push_back({double(p), d.u_m[k], d.depth_m[k]});
+  // Outputs the run could not provide are left out (and named in
+  // summary.json "notes"); a stale one from an earlier run in dir goes.
+  auto drop = [&](const char* f) {
+    std::error_code e;
+    std::filesystem::remove(dir / f, e);
+  };
+  if (rep.particle_tracks) {
+    rows.clear();
+    for (int p = 0; p < 2; ++p) {
+      const DisturbedProfile& d = p == 0 ? rep.longitudinal : rep.cross_section;
+      for (std::size_t k = 0; k < d.u_m.size(); ++k) rows.push_back({double(p), d.u_m[k], d.depth_m[k]});
+    }
+    write_numeric_csv(dir / "disturbed_profiles.csv", {"profile", "u_m", "depth_m"}, rows,
+                      {what, "profile 0: central longitudinal (u = x at y = W/2), 1: cross-section (u = y)",
+                       "depth: deepest disturbed particle centre below the original surface (seed 000 Fig. 15)"});
+  } else {
+    drop("disturbed_profiles.csv");
   }
-  write_numeric_csv(dir / "disturbed_profiles.csv", {"profile", "u_m", "depth_m"}, rows,
-                    {what, "profile 0: central longitudinal (u = x at y = W/2), 1: cross-section (u = y)",
-                     "depth: deepest disturbed particle centre below the original surface (seed 000 Fig. 15)"});
-  rows.clear();
-  for (std::size_t t = 0; t < r.triangle_wear_m3.size(); ++t)
-    rows.push_back({double(t), double(parse_region(rep.triangle_region.at(t))), r.triangle_wear_m3[t]});
-  write_numeric_csv(dir / "blade_wear.csv", {"triangle", "region", "wear_m3"}, rows,
-                    {what, "region 0 side cutting edge, 1 bending zone, 2 sidelong edge, 3 body (seed 002)",
-                     "Archard wear volume per blade triangle over the run, m^3"});
+  if (rep.wear_tracked) {
+    rows.clear();
+    for (std::size_t t = 0; t < r.triangle_wear_m3.size(); ++t)
+      rows.push_back({double(t), double(parse_region(rep.triangle_region.at(t))), r.triangle_wear_m3[t]});
+    write_numeric_csv(dir / "blade_wear.csv", {"triangle", "region", "wear_m3"}, rows,
+                      {what, "region 0 side cutting edge, 1 bending zone, 2 sidelong edge, 3 body (seed 002)",
+                       "Archard wear volume per blade triangle over the run, m^3"});
+  } else {
+    drop("blade_wear.csv");
+  }
   rotary_summary(rep, r, s, bed).write(dir / "summary.json");
   return write_rotary_plots(dir, rep, r, s);
 }

@@ -55,6 +55,12 @@ void Summary::add_info(const std::string& key, const std::string& value) {
   info[key] = value;
 }
 
+void Summary::set_engine(const std::string& engine, const std::vector<std::string>& notes) {
+  if (engine.empty()) throw InputError("summary engine is empty");
+  doc_["engine"] = engine;
+  doc_["notes"] = notes;
+}
+
 std::string Summary::dump() const { return doc_.dump(2) + "\n"; }
 
 void Summary::write(const std::filesystem::path& path) const { write_file_atomic(path, dump()); }

@@ -38,7 +38,7 @@ std::unique_ptr<Simulation> build_simulation(const Deck& d) {
       sim->add_plane(PlaneWall{w.point, w.normal, mat, w.velocity});
   }
   for (const auto& m : d.meshes) {
-    MeshWall mw(m.vertices, m.triangles, d.material_index(m.material));
+    MeshWall mw(m.vertices, m.triangles, d.material_index(m.material), m.curvature_cos);
     if (m.rotates) {
       const double omega = m.omega_rad_s, ramp = m.ramp_s;
       mw.set_rotation(m.rotation_point, m.rotation_axis,

@@ -109,6 +109,10 @@ struct DeckMesh {
   bool track_loads = false;      ///< per-triangle loads and Archard wear (MeshWall::track_loads)
   double wear_constant = 0;      ///< Archard alpha_s, 1/Pa = m^2/N
   std::vector<DeckMeshGroup> groups;
+  /// Neighbouring triangles with |n_a . n_b| >= this are coplanar (MeshWall;
+  /// LIGGGHTS `curvature`, exported as acos in degrees when not the default).
+  /// Not a YAML key: set by code that builds a Deck (tillage rotary_deck).
+  double curvature_cos = 1.0 - 1e-5;
   /// omega(t), rad/s.
   double omega_at(double t) const;
 };

@@ -128,6 +128,14 @@ struct RotaryResult {
   std::vector<double> triangle_wear_m3;  ///< Archard wear per blade triangle over the run
   int vtk_frames = 0;
   double wall_s = 0;            ///< wall seconds of the run (bed excluded)
+  /// "bundled" (run_rotary) or "liggghts" (run_rotary_liggghts in rotary_liggghts.hpp).
+  std::string engine = "bundled";
+  /// false: `soil` holds x0, x_final, mass, radius, material and the zone only
+  /// (no sampled peak heights or speeds): the metrics that need them are left
+  /// out and named in engine_notes.
+  bool particle_tracks = true;
+  /// Outputs this engine cannot provide, one line each (summary.json "notes").
+  std::vector<std::string> engine_notes;
 };
 
 /// Checks the spec against the bed and fills the kinematics of the result
@@ -140,6 +148,18 @@ RotaryResult plan_rotary(const SoilBed& bed, const RotarySpec& spec);
 /// the surface, a blade wider than the bin, a bin too short for the entry plus
 /// the skipped and the steady revolutions.
 RotaryResult run_rotary(const SoilBed& bed, const RotarySpec& spec);
+
+namespace detail {
+/// Shared by run_rotary and rotary_deck (rotary_liggghts.hpp): the x of the
+/// bin's front plane, moved far behind the start (rotary.cpp); the blade's
+/// vertices in m in the phase-0 pose (tip forward at shaft height); the
+/// disturbance zone of the steady window; the steady-window means of the
+/// series (mean/peak drive torque, mean forces, power).
+double rotary_front_wall_x(const RotaryResult& plan);
+std::vector<dem::Vec3> rotary_blade_vertices(const RotarySpec& spec, const RotaryResult& plan, const BinSize& bin);
+void rotary_zone(SoilTrack& track, const RotarySpec& spec, const RotaryResult& plan, const SoilBed& bed);
+void rotary_window_means(RotaryResult& r);
+}  // namespace detail
 
 /// Writes atomically into dir: timeseries.csv (forces, torques, seed 002
 /// three-axis components), torque_vs_angle.csv, disturbed_profiles.csv,

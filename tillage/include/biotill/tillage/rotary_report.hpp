@@ -71,6 +71,10 @@ struct RotaryReport {
   RegionWear wear;
   std::vector<std::string> triangle_region;
   std::vector<std::string> notes;           ///< metrics that could not be computed, with why
+  /// false (RotaryResult::particle_tracks): longitudinal, cross_section,
+  /// thrown and intensity were not computed and stay out of the outputs.
+  bool particle_tracks = true;
+  bool wear_tracked = true;                 ///< false: no per-triangle wear, wear left out
 };
 
 /// Throws InputError for bad options; metrics that need particles where

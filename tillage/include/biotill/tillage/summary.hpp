@@ -35,6 +35,9 @@ class Summary {
   void set_setup(const nlohmann::ordered_json& setup);
   /// Text field in "info" (InputError on an empty or repeated key).
   void add_info(const std::string& key, const std::string& value);
+  /// Top-level "engine" (bundled, liggghts) and "notes": outputs that engine
+  /// cannot provide, one line each (as `biotill sim --engine liggghts`).
+  void set_engine(const std::string& engine, const std::vector<std::string>& notes);
 
   const nlohmann::ordered_json& json() const { return doc_; }
   std::string dump() const;
