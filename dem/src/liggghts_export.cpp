@@ -314,6 +314,7 @@ LiggghtsCase export_liggghts(const Deck& d, const fs::path& dir, const LiggghtsE
     }
   }
   if (!b.ok()) refuse(d, "the deck places nothing with an extent (no particles, box walls or meshes)");
+  if (opt.include_box) b.add((*opt.include_box)[0], (*opt.include_box)[1]);
   for (int k = 0; k < int(sim->num_planes()); ++k) {  // keep every plane inside the box
     const PlaneWall& w = sim->plane(k);
     b.add(w.point, 0.0);

@@ -111,6 +111,13 @@ RotaryResult run_rotary_liggghts(const SoilBed& bed, const RotarySpec& spec, con
   lo.mpirun = opt.mpirun;
   lo.mesh_names = {"blade"};
   lo.particles_csv = true;
+  // Room above the bin for thrown soil (LIGGGHTS drops a particle leaving its
+  // box; the bundled run has none): the ballistic height of 1.5 x the tip
+  // speed, h = (1.5 (R w + v))^2 / (2 g), above the surface.
+  const double vmax = 1.5 * (r.radius * std::abs(r.omega) + spec.speed);
+  lo.include_box = std::array<dem::Vec3, 2>{dem::Vec3{0, 0, 0},
+                                            dem::Vec3{bed.size.length, bed.size.width,
+                                                      bed.size.depth + vmax * vmax / (2 * 9.81)}};
   const fs::path eng = out_dir / "liggghts";
   const dem::LiggghtsRunSummary ls = dem::run_liggghts(deck, eng, lo);
   r.engine = "liggghts";

@@ -6,7 +6,9 @@
 // sub-model (contact-models.md §1-§5); a law or feature LIGGGHTS 3.8 cannot
 // reproduce is refused with an InputError naming it (and the material pair).
 // SI units (LIGGGHTS `units si`).
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,10 @@ struct LiggghtsExportOptions {
   std::vector<std::string> mesh_names;
   /// Also dump the final particles to final.dump (id type x y z radius v w).
   bool final_dump = false;
+  /// A box (lo, hi, m) the domain must also hold: room for particles thrown
+  /// beyond everything the deck places (LIGGGHTS drops a particle that leaves
+  /// its box; the bundled engine has no box).
+  std::optional<std::array<Vec3, 2>> include_box;
 };
 
 /// What export_liggghts wrote and how to read its output back.

@@ -6,7 +6,9 @@
 // and fields (docs/dem.md "Run and checkpoints"), summary field
 // "engine": "liggghts". Columns LIGGGHTS does not provide (contacts, plane
 // forces) are left out and named in the CSV's header comment.
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,7 @@ struct LiggghtsRunOptions {
   std::string mpirun = "mpirun";       ///< OpenMPI launcher
   std::vector<std::string> mesh_names; ///< as RunOptions::mesh_names
   bool particles_csv = false;          ///< OUT/particles.csv from LIGGGHTS' final state
+  std::optional<std::array<Vec3, 2>> include_box;  ///< as LiggghtsExportOptions::include_box
 };
 
 struct LiggghtsRunSummary {
