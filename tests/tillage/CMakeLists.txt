@@ -15,7 +15,7 @@ biotill_add_test(test_tillage_bin
   SOURCES test_presets.cpp test_soil_bin.cpp
   DEPS biotill_tillage)
 biotill_add_test(test_tillage_rotary
-  SOURCES test_rotary.cpp test_blade_regions.cpp
+  SOURCES test_rotary.cpp test_blade_regions.cpp test_rotary_liggghts.cpp
   DEPS biotill_tillage)
 biotill_add_test(test_tillage_calib
   SOURCES test_chisel.cpp test_shear_box.cpp test_slide_plate.cpp test_repose_test.cpp
