@@ -113,7 +113,7 @@ TEST(TillCli, BladeMeshFileIsTilledAsItIs) {
 
 // --engine liggghts (docs/liggghts.md "Tillage on LIGGGHTS"): the same IT245
 // case (2 245-particle hm-cohesive-loam bed, 100 mm deep, 240 rpm, 0.5 m/s,
-// 3 060 steps) in both engines from one cached bed. The steady-window mean
+// 3 065 steps) in both engines from one cached bed. The steady-window mean
 // drive torque agrees within 0.1 of the bundled series' sd (measured
 // 2026-12-17: 8.097 vs 7.981 N m, sd 18.1, 0.006 sd; np 2 under mpirun gave
 // 7.981 too, but takes 4x longer on the shared 2-core machine, so not here).
