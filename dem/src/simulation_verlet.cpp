@@ -39,8 +39,22 @@ bool Simulation::pair_list_complete(double dmax) {
   std::vector<int>& fast = verlet_fast_;
   fast.clear();
   const double t2 = t * t;
-  for (int i = 0; i < n; ++i)
-    if (norm2(p_.x[i] - x_ref_[i]) > t2) fast.push_back(i);
+  // Fixed blocks scanned in parallel, joined in block order (ascending i
+  // whatever the thread count); this scan runs on most steps of a bed cut
+  // by a fast blade and was the largest serial part of the step.
+  constexpr int kBlock = 4096;
+  const int nblocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<int>>& runs = verlet_runs_;
+  if (int(runs.size()) < nblocks) runs.resize(std::size_t(nblocks));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(cfg_.threads)
+  for (int b = 0; b < nblocks; ++b) {
+    std::vector<int>& r = runs[std::size_t(b)];
+    r.clear();
+    const int i1 = std::min(n, (b + 1) * kBlock);
+    for (int i = b * kBlock; i < i1; ++i)
+      if (norm2(p_.x[i] - x_ref_[i]) > t2) r.push_back(i);
+  }
+  for (int b = 0; b < nblocks; ++b) fast.insert(fast.end(), runs[std::size_t(b)].begin(), runs[std::size_t(b)].end());
   // Beyond a few per cent of the bed the check would cost about a rebuild.
   if (fast.size() > std::size_t(n) / 16 + 64) return false;
 
