@@ -243,6 +243,31 @@ int plane_axis(const PlaneWall& w) {
 
 }  // namespace
 
+std::array<int, 3> liggghts_processor_grid(const std::vector<Vec3>& x, Vec3 lo, Vec3 hi, int np) {
+  if (np < 1) throw InputError(fmt::format("LIGGGHTS processor grid: np = {} must be >= 1", np));
+  const double L[3] = {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}, o[3] = {lo.x, lo.y, lo.z};
+  std::array<int, 3> best{np, 1, 1};
+  std::size_t best_max = std::size_t(-1);
+  double best_cut = 0;
+  for (int px = np; px >= 1; --px)
+    for (int py = np / px; py >= 1; --py) {
+      if (np % (px * py) != 0) continue;
+      const int n[3] = {px, py, np / (px * py)};
+      std::vector<std::size_t> count(std::size_t(np), 0);
+      for (const Vec3& q : x) {
+        const double c[3] = {q.x, q.y, q.z};
+        int cell[3];
+        for (int k = 0; k < 3; ++k)
+          cell[k] = std::clamp(int(std::floor((c[k] - o[k]) / L[k] * n[k])), 0, n[k] - 1);
+        ++count[std::size_t((cell[2] * n[1] + cell[1]) * n[0] + cell[0])];
+      }
+      const std::size_t mx = *std::max_element(count.begin(), count.end());
+      const double cut = (n[0] - 1) * L[1] * L[2] + (n[1] - 1) * L[0] * L[2] + (n[2] - 1) * L[0] * L[1];
+      if (mx < best_max || (mx == best_max && cut < best_cut)) best = {n[0], n[1], n[2]}, best_max = mx, best_cut = cut;
+    }
+  return best;
+}
+
 std::string liggghts_model(const Deck& deck) {
   const Used u = used_materials(deck);
   return map_model(deck, u, deck_table(deck)).text;
@@ -302,10 +327,22 @@ LiggghtsCase export_liggghts(const Deck& d, const fs::path& dir, const LiggghtsE
   const double T = double(c.total_steps) * d.dt_s;
   for (const auto& m : d.meshes) {
     if (m.rotates) {
-      double R = 0;
-      for (const auto& v : m.vertices) R = std::max(R, norm(v - m.rotation_point));
-      b.add(m.rotation_point, R);
-      b.add(m.rotation_point + T * m.velocity, R);
+      // Each vertex sweeps a circle about the axis: centre c = pivot + (r.a) a,
+      // radius rho; its extent along e_i is c_i +- rho sqrt(1 - a_i^2). The
+      // box of the circles at the start and the end of the travel holds the
+      // mesh at every time (a sphere of the largest radius about the pivot
+      // would add the blade's radius on both sides of the axis, too).
+      const Vec3 a = (1.0 / norm(m.rotation_axis)) * m.rotation_axis;
+      const Vec3 h{std::sqrt(std::max(0.0, 1 - a.x * a.x)), std::sqrt(std::max(0.0, 1 - a.y * a.y)),
+                   std::sqrt(std::max(0.0, 1 - a.z * a.z))};
+      for (const auto& v : m.vertices) {
+        const Vec3 r = v - m.rotation_point;
+        const Vec3 cen = m.rotation_point + dot(r, a) * a;
+        const double rho = norm(r - dot(r, a) * a);
+        const Vec3 e = rho * h;
+        b.add(cen - e, cen + e);
+        b.add(cen - e + T * m.velocity, cen + e + T * m.velocity);
+      }
     } else {
       for (const auto& v : m.vertices) {
         b.add(v, 0.0);
@@ -319,10 +356,12 @@ LiggghtsCase export_liggghts(const Deck& d, const fs::path& dir, const LiggghtsE
     const PlaneWall& w = sim->plane(k);
     b.add(w.point, 0.0);
   }
+  // Pad each side by 2 % of its own extent and two radii (a pad from the
+  // longest side would widen a narrow bin and leave uniform sub-domains empty).
   const Vec3 ext = b.hi - b.lo;
-  const double pad = 0.02 * std::max({ext.x, ext.y, ext.z}) + 2 * rmax;
-  b.lo = b.lo - Vec3{pad, pad, pad};
-  b.hi = b.hi + Vec3{pad, pad, pad};
+  const Vec3 pad{0.02 * ext.x + 2 * rmax, 0.02 * ext.y + 2 * rmax, 0.02 * ext.z + 2 * rmax};
+  b.lo = b.lo - pad;
+  b.hi = b.hi + pad;
 
   const int ntypes = int(d.materials.size());
   std::string data = fmt::format("LIGGGHTS data file written by biotill from {} (SI units)\n\n{} atoms\n{} atom types\n\n"
@@ -359,10 +398,14 @@ LiggghtsCase export_liggghts(const Deck& d, const fs::path& dir, const LiggghtsE
   // LIGGGHTS refuses E outside [5e6, 1e9] Pa in SI unless told.
   if (emax > 1e9) s += "hard_particles yes\n";
   if (emin < 5e6) s += "soft_particles yes\n";
-  // MPI grid along the particles' longest extent: LIGGGHTS' default splits
-  // the longest side of the box, often the empty height above a soil bed,
-  // which leaves one process with nearly every particle.
-  if (p.size() > 0) {
+  // MPI grid. LIGGGHTS' default splits the longest side of the box, often
+  // the empty height above a soil bed or the travel behind it, which leaves
+  // one process with nearly every particle; 3.8 has neither `balance` nor
+  // `fix balance` (LAMMPS' non-uniform cuts), so the grid is chosen here.
+  if (p.size() > 0 && opt.np > 0) {
+    const std::array<int, 3> g = liggghts_processor_grid(p.x, b.lo, b.hi, opt.np);
+    s += fmt::format("processors {} {} {}\n", g[0], g[1], g[2]);
+  } else if (p.size() > 0) {
     Bounds pb;
     for (std::size_t i = 0; i < p.size(); ++i) pb.add(p.x[i], p.radius[i]);
     const Vec3 pe = pb.hi - pb.lo;

@@ -168,6 +168,7 @@ LiggghtsRunSummary run_liggghts(const Deck& deck, const fs::path& out_dir, const
   eo.mesh_names = opt.mesh_names;
   eo.final_dump = opt.particles_csv;
   eo.include_box = opt.include_box;
+  eo.np = opt.np;
   const LiggghtsCase c = export_liggghts(deck, dir, eo);
   for (const char* f : {"series.txt", "log.liggghts", "screen.txt", "final.dump"}) {
     std::error_code ec;

@@ -121,6 +121,12 @@ insertions:
   EXPECT_NE(s.find("timestep 0.0001\n"), std::string::npos);
   // Particles fill 0.28 x 0.06 x 0.04 m of a 0.3 m tall box: MPI processes along x, not z.
   EXPECT_NE(s.find("processors * 1 1\nread_data"), std::string::npos) << s;
+  // With the run's np the grid is explicit; the 0.28 m long bed is cut along x.
+  LiggghtsExportOptions eo;
+  eo.mesh_names = {"paddle"};
+  eo.np = 2;
+  export_liggghts(d, dir / "case2", eo);
+  EXPECT_NE(slurp(dir / "case2" / "in.deck").find("processors 2 1 1\nread_data"), std::string::npos);
   EXPECT_NE(s.find("fix plane5 all wall/gran model hertz"), std::string::npos);  // six box planes
   EXPECT_NE(s.find("primitive type 2 zplane 0.29999999999999999"), std::string::npos);
   EXPECT_NE(s.find("mesh/surface/stress file paddle.stl type 2 reference_point 0.14999999999999999 0.040000000000000001 "
@@ -147,6 +153,26 @@ insertions:
   first.precision(17);
   first << "\n1 1 " << 2 * p.radius[i0] << " 2600 " << p.x[i0].x << " " << p.x[i0].y << " " << p.x[i0].z << "\n";
   EXPECT_NE(data.find(first.str()), std::string::npos) << first.str();
+}
+
+// LIGGGHTS 3.8 has no `balance`: the export picks the uniform grid whose
+// fullest sub-domain holds the fewest particles. A rotary bin (bed 0.4 x
+// 0.15 x 0.16 m) in a box with 1.6 m of travel behind it and 5 m of throw
+// height above: x or z cuts leave one process with every particle, y cuts
+// share them.
+TEST(LiggghtsExport, ProcessorGridBalancesTheParticles) {
+  std::vector<Vec3> x;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 15; ++j)
+      for (int k = 0; k < 16; ++k) x.push_back({0.005 + 0.01 * i, 0.005 + 0.01 * j, 0.005 + 0.01 * k});
+  const Vec3 lo{-1.63, -0.023, -0.1}, hi{0.52, 0.173, 5.4};
+  EXPECT_EQ(liggghts_processor_grid(x, lo, hi, 1), (std::array<int, 3>{1, 1, 1}));
+  EXPECT_EQ(liggghts_processor_grid(x, lo, hi, 2), (std::array<int, 3>{1, 2, 1}));
+  EXPECT_EQ(liggghts_processor_grid(x, lo, hi, 3), (std::array<int, 3>{1, 3, 1}));
+  // A compact bed in its own box: the longest side is cut.
+  EXPECT_EQ(liggghts_processor_grid(x, {0, 0, 0}, {0.4, 0.15, 0.16}, 2), (std::array<int, 3>{2, 1, 1}));
+  EXPECT_EQ(liggghts_processor_grid(x, {0, 0, 0}, {0.4, 0.15, 0.16}, 4), (std::array<int, 3>{4, 1, 1}));
+  EXPECT_THROW(liggghts_processor_grid(x, lo, hi, 0), InputError);
 }
 
 TEST(LiggghtsExport, RefusesLawsLiggghtsCannotReproduceByName) {

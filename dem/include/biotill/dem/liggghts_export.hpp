@@ -26,7 +26,18 @@ struct LiggghtsExportOptions {
   /// beyond everything the deck places (LIGGGHTS drops a particle that leaves
   /// its box; the bundled engine has no box).
   std::optional<std::array<Vec3, 2>> include_box;
+  /// MPI processes of the run: the script's `processors Px Py Pz` is the
+  /// grid whose uniform sub-domains hold the most even particle counts
+  /// (LIGGGHTS 3.8 has no `balance` command). 0: unknown, all processes
+  /// along the particles' longest extent (`processors * 1 1` or similar).
+  int np = 0;
 };
+
+/// The processor grid of export_liggghts for `np` processes: of the grids
+/// Px Py Pz = np splitting the box [lo, hi] uniformly, the one whose fullest
+/// sub-domain holds the fewest of the points `x`; ties go to the smaller cut
+/// area (less ghost communication), then x before y before z.
+std::array<int, 3> liggghts_processor_grid(const std::vector<Vec3>& x, Vec3 lo, Vec3 hi, int np);
 
 /// What export_liggghts wrote and how to read its output back.
 struct LiggghtsCase {
