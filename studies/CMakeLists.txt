@@ -5,6 +5,7 @@ find_package(Threads REQUIRED)
 biotill_add_library(studies
   SOURCES
     src/jobs.cpp
+    src/engine.cpp
     src/soil_parameters.cpp
     src/virtual_tests.cpp
     src/sample_virtual_tests.cpp

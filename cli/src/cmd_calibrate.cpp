@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "biotill/common/error.hpp"
 #include "biotill/studies/calibration.hpp"
 #include "biotill/studies/report.hpp"
 #include "biotill/studies/virtual_test.hpp"
 #include "commands.hpp"
+#include "engine_args.hpp"
 #include "job_progress.hpp"
 #include "soil_bin_args.hpp"
 
@@ -33,9 +35,14 @@ struct CalibrateArgs {
   std::string blade = "it245";
   double rpm = 240;
   bool depth_given = false, speed_given = false;
+  EngineArgs engine;
 };
 
 int run(const CalibrateArgs& a) {
+  check_bundled_np(a.engine, "calibrate", "use --workers for the bundled engine");
+  if (a.engine.liggghts() && a.test != "rotary")
+    throw InputError("calibrate: --engine liggghts runs the rotary test only (--test rotary), not --test " + a.test);
+  int workers = a.workers;
   studies::VirtualTest test;
   if (a.test == "chisel") {
     studies::ChiselTestOptions o;
@@ -61,7 +68,13 @@ int run(const CalibrateArgs& a) {
     o.speed = a.speed_given ? a.speed : 0.5;
     o.seed = a.seed;
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
+    o.engine.name = a.engine.engine;
+    o.engine.np = a.engine.np;
+    if (!a.out.empty()) o.engine.case_dir = std::filesystem::path(a.out) / "liggghts";
     test = studies::rotary_test(o);
+    std::string note;
+    workers = studies::engine_workers(o.engine, a.workers, std::thread::hardware_concurrency(), &note);
+    if (!note.empty()) warn("calibrate: " + note);
   } else if (a.test == "repose" || a.test == "shear" || a.test == "slide") {
     test = studies::calibration_sample_test(a.test, a.soil, a.scale, a.seed);
   } else if (a.test == "analytic") {
@@ -75,7 +88,7 @@ int run(const CalibrateArgs& a) {
   if (a.out.empty()) throw InputError("--out: missing (the output folder)");
 
   studies::RunnerOptions ro;
-  ro.workers = a.workers;
+  ro.workers = workers;
   ro.cache_dir = a.no_cache ? std::filesystem::path{}
                             : !a.cache.empty() ? std::filesystem::path(a.cache)
                                                : std::filesystem::path(a.out) / "jobs";
@@ -91,7 +104,7 @@ int run(const CalibrateArgs& a) {
   co.screening_only = a.screening_only;
   co.log = [](const std::string& m) { info(m); };
   info(fmt::format("calibrating {} to {} = {:g} ({} parameters, {} worker(s), cache {})", test.description,
-                   target.response, target.value, study.parameters.size(), a.workers,
+                   target.response, target.value, study.parameters.size(), workers,
                    ro.cache_dir.empty() ? "off" : ro.cache_dir.string()));
   const studies::CalibrationResult r = studies::calibrate(test, study, target, runner, co);
   for (const auto& w : r.warnings) warn(w);
@@ -151,7 +164,10 @@ Runner setup(CLI::App& sub) {
       ->check(CLI::PositiveNumber);
   sub.add_option("--ascent-steps", a->ascent_steps, "Most ascent steps")->capture_default_str()->check(CLI::PositiveNumber);
   sub.add_option("--centre", a->centre, "CCD centre replicates (seed 000: 5; each a new bed for the chisel)")->capture_default_str()->check(CLI::NonNegativeNumber);
-  sub.add_option("--out", a->out, "Output folder: report.md, CSVs, PNGs, calibrated.yaml, summary.json");
+  add_engine_options(sub, a->engine);
+  sub.add_option("--out", a->out,
+                 "Output folder: report.md, CSVs, PNGs, calibrated.yaml, summary.json; liggghts/job-KEY/ cases with "
+                 "--engine liggghts");
   CLI::App* app = &sub;
   return [a, app]() {
     a->depth_given = app->get_option("--depth")->count() > 0;

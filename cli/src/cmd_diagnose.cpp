@@ -70,7 +70,8 @@ int run(const DiagnoseArgs& a) {
   if (a.measured.empty()) throw InputError("--measured: missing (a CSV of measured conditions, docs/diagnose.md)");
   if (a.deck.empty()) throw InputError("--deck: missing (the base deck, e.g. samples/measured/quick_it245.yaml)");
   if (a.out.empty()) throw InputError("--out: missing (the output folder)");
-  const studies::DiagnosisDeck deck = studies::read_diagnosis_deck(a.deck);
+  studies::DiagnosisDeck deck = studies::read_diagnosis_deck(a.deck);
+  deck.engine.case_dir = std::filesystem::path(a.out) / "liggghts";  // engine: liggghts; one folder per run
   const studies::MeasuredData data = studies::read_measured(a.measured, deck);
   for (const auto& w : data.warnings) warn(w);
   studies::DiagnosisOptions o;
@@ -103,7 +104,8 @@ Runner setup(CLI::App& sub) {
   auto a = std::make_shared<DiagnoseArgs>();
   sub.add_option("--measured", a->measured, "Measured data CSV: one row per condition (docs/diagnose.md)");
   sub.add_option("--deck", a->deck, "Base deck YAML (blade, soil, scale, bin, ...; docs/diagnose.md)");
-  sub.add_option("--out", a->out, "Output folder: report.md, errors.csv, candidates.csv, PNGs, extended.yaml, summary.json");
+  sub.add_option("--out", a->out, "Output folder: report.md, errors.csv, candidates.csv, PNGs, extended.yaml, summary.json; liggghts/job-KEY/ "
+                 "cases with the deck's engine: liggghts");
   sub.add_option("--workers", a->workers, "Parallel simulations (each single-threaded); results do not depend on it")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

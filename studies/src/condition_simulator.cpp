@@ -13,6 +13,7 @@
 #include "biotill/common/spelling.hpp"
 #include "biotill/tillage/bin_size_text.hpp"
 #include "biotill/tillage/rotary.hpp"
+#include "biotill/tillage/rotary_liggghts.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 
 namespace biotill::studies {
@@ -42,6 +43,10 @@ const std::vector<DeckKey> kDeckKeys = {
     {"pan-depth", "mm", "extension: top of a firmer layer (plough pan) below the surface, default 0 (none)"},
     {"pan-stiffness", "x seed 001", "extension: pan bonds = seed 001 Table 2 bond stiffness and strength x this, default 0 (no pan)"},
     {"rate-beta", "-", "extension: strength x (1 + beta ln(v_tip / 1 m/s)) on cohesion and adhesion, default 0"},
+    {"engine", "-",
+     "bundled (biotill's solver) or liggghts (LIGGGHTS 3.8 under mpirun; soils and extensions it cannot reproduce are "
+     "refused), default bundled"},
+    {"np", "-", "MPI processes of each LIGGGHTS run (engine: liggghts), default 1"},
 };
 
 const std::map<std::string, std::string> kResponses = {
@@ -112,6 +117,10 @@ DiagnosisDeck read_diagnosis_deck(const std::filesystem::path& path) {
       else if (key == "speed") d.speed = scalar<double>(kv.second, at);
       else if (key == "depth") d.depth_mm = scalar<double>(kv.second, at);
       else if (key == "blades") d.blades = scalar<int>(kv.second, at);
+      else if (key == "engine") {
+        d.engine.name = text;
+        check_engine(d.engine, "engine", "np");
+      } else if (key == "np") d.engine.np = scalar<int>(kv.second, at);
       else set_extension(d.ext, key, text);
     } catch (const InputError& e) {
       const std::string msg = e.what();
@@ -124,6 +133,7 @@ DiagnosisDeck read_diagnosis_deck(const std::filesystem::path& path) {
   if (d.wall_slots < 1 || d.wall_slots > 32) throw InputError(at + ": wall-slots must be in 1..32");
   if (!(d.rpm > 0 && d.speed > 0 && d.depth_mm > 0 && d.blades >= 1))
     throw InputError(at + ": rpm, speed and depth must be > 0 and blades >= 1");
+  check_engine(d.engine, at + ": engine", at + ": np");
   return d;
 }
 
@@ -141,6 +151,7 @@ std::string deck_yaml(const DiagnosisDeck& d, const ModelExtensions& ext, const 
   o << fmt::format("radius-scale: {:g}\nseed: {}\nsteady-revolutions: {}\nwall-slots: {}\nroller-layout: {}\n",
                    d.radius_scale, d.seed, d.steady_revolutions, d.wall_slots, d.roller_layout);
   o << fmt::format("rpm: {:g}\nspeed: {:g}\ndepth: {:g}\nblades: {}\n", d.rpm, d.speed, d.depth_mm, d.blades);
+  if (d.engine.liggghts()) o << fmt::format("engine: liggghts\nnp: {}\n", d.engine.np);
   for (const auto& l : ext.deck_lines()) o << l << "\n";
   return o.str();
 }
@@ -202,8 +213,58 @@ ConditionSimulator::ConditionSimulator(DiagnosisDeck deck, const std::vector<Con
   std::string blades_text;
   for (const auto& b : blade_names_) blades_text += " " + b + "=" + mesh_source(b);
   fingerprint_ = fmt::format(
-      "diagnosis-rotary v1 bed={} rotation={} steady={} slots={} layout={} blades:{}", tillage::bed_key(bs),
-      deck_.rotation, deck_.steady_revolutions, deck_.wall_slots, deck_.roller_layout, blades_text);
+      "diagnosis-rotary v1 bed={} rotation={} steady={} slots={} layout={} blades:{}{}", tillage::bed_key(bs),
+      deck_.rotation, deck_.steady_revolutions, deck_.wall_slots, deck_.roller_layout, blades_text,
+      engine_fingerprint(deck_.engine));
+  // The soil's laws and the deck's own extensions on LIGGGHTS: refused before any run.
+  check_engine(deck_.engine, "engine", "np");
+  const std::string why = liggghts_problem(deck_.ext);
+  if (!why.empty()) throw InputError("deck '" + deck_.source.string() + "': engine liggghts: " + why);
+}
+
+/// The run of `run` up to the engine: bed (planned or prepared) with the
+/// extensions applied, and the spec.
+namespace {
+tillage::RotarySpec condition_spec(const DiagnosisDeck& deck, const Condition& c, const geometry::TriMesh& mesh,
+                                   bool roller) {
+  tillage::RotarySpec rs;
+  rs.blade_mm = mesh;
+  rs.blade_name = c.blade;
+  rs.rpm = c.rpm;
+  rs.speed = c.speed;
+  rs.depth = c.depth_mm * 1e-3;
+  rs.rotation = tillage::rotation_from_name(deck.rotation);
+  rs.steady_revolutions = deck.steady_revolutions;
+  rs.wall_slots = deck.wall_slots;
+  rs.threads = 1;
+  if (roller) {
+    blades::RollerSpec r = blades::roller_preset(deck.roller_layout);
+    rs.blade_count = c.blades;
+    rs.blades_per_flange = c.blades % r.per_flange == 0 ? r.per_flange : 1;
+  }
+  return rs;
+}
+}  // namespace
+
+std::string ConditionSimulator::liggghts_problem(const ModelExtensions& ext) const {
+  if (!deck_.engine.liggghts()) return "";
+  validate(ext);
+  // Any condition shows the laws; the first blade, one blade, at the deck's defaults.
+  tillage::BinSpec bs = bin_spec();
+  tillage::SoilPreset values = tillage::soil_preset(deck_.soil, bs.scale);
+  apply_bed_extensions(values, ext, bin_.depth);
+  bs.values = values;
+  tillage::SoilBed bed = tillage::planned_bed(bs);
+  const Condition c{blade_names_.front(), deck_.rpm, deck_.speed, deck_.depth_mm, 1};
+  const tillage::RotarySpec rs = condition_spec(deck_, c, mesh(c.blade, 1), false);
+  try {
+    const tillage::RotaryResult plan = tillage::plan_rotary(bed, rs);
+    apply_run_extensions(bed, ext, plan.radius * std::abs(plan.omega));
+    tillage::check_rotary_liggghts(bed, rs);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 tillage::BinSpec ConditionSimulator::bin_spec() const {
@@ -312,24 +373,12 @@ ResponseMap ConditionSimulator::run(const Condition& c, const ModelExtensions& e
   if (ext.changes_bed()) bs.values = values;
   tillage::SoilBed bed = pool_->get(bs);
   const bool roller = ext.roller && c.blades > 1;
-  tillage::RotarySpec rs;
-  rs.blade_mm = mesh(c.blade, roller ? c.blades : 1);
-  rs.blade_name = c.blade;
-  rs.rpm = c.rpm;
-  rs.speed = c.speed;
-  rs.depth = c.depth_mm * 1e-3;
-  rs.rotation = tillage::rotation_from_name(deck_.rotation);
-  rs.steady_revolutions = deck_.steady_revolutions;
-  rs.wall_slots = deck_.wall_slots;
-  rs.threads = 1;
-  if (roller) {
-    blades::RollerSpec r = blades::roller_preset(deck_.roller_layout);
-    rs.blade_count = c.blades;
-    rs.blades_per_flange = c.blades % r.per_flange == 0 ? r.per_flange : 1;
-  }
+  const tillage::RotarySpec rs = condition_spec(deck_, c, mesh(c.blade, roller ? c.blades : 1), roller);
   const tillage::RotaryResult plan = tillage::plan_rotary(bed, rs);
   apply_run_extensions(bed, ext, plan.radius * std::abs(plan.omega));
-  const tillage::RotaryResult r = tillage::run_rotary(bed, rs);
+  // LIGGGHTS: the case folder of the job's key (the idle torque is not in
+  // it: it does not change the run).
+  const tillage::RotaryResult r = run_rotary_job(deck_.engine, bed, rs, job_key(fingerprint_, job_params(c, ext)));
   // One simulated blade stands for each blade on the shaft (the papers' practice).
   const double k = roller ? 1.0 : c.blades;
   const double idle = ext.idle_torque_Nm;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <thread>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -271,8 +272,32 @@ DiagnosisResult diagnose(const DiagnosisDeck& deck, const MeasuredData& data, co
     else if (!why.empty()) R.warnings.push_back("roller candidate: " + why + " (those rows keep the one-blade run)");
     c.affects = [ok](const Condition& cd, const std::vector<double>&) { return cd.blades > 1 && ok.count(cd.blade) > 0; };
   }
+  // LIGGGHTS: a candidate whose extension it cannot reproduce (the plough
+  // pan's bonds, EDEM linear adhesion on a soil-steel pair without one) is
+  // refused before any run: an error when --candidates names it, otherwise
+  // not applicable, with the export's reason.
+  if (deck.engine.liggghts())
+    for (auto& c : lib) {
+      if (!c.not_applicable.empty() || c.analytic) continue;
+      const bool named = std::find(opt.only.begin(), opt.only.end(), c.key) != opt.only.end();
+      if (!opt.only.empty() && !named) continue;
+      for (const auto& theta : grid_nodes(c)) {
+        ModelExtensions e = deck.ext;
+        e.idle_torque_Nm = 0;
+        c.apply(e, theta);
+        const std::string why = sim.liggghts_problem(e);
+        if (why.empty()) continue;
+        if (named) throw InputError("candidate '" + c.key + "' on engine liggghts: " + why);
+        c.not_applicable = "LIGGGHTS 3.8 cannot reproduce it: " + why;
+        R.warnings.push_back("candidate '" + c.key + "' left out on engine liggghts: " + why);
+        break;
+      }
+    }
+  std::string note;
+  const int workers = engine_workers(deck.engine, opt.workers, std::thread::hardware_concurrency(), &note);
+  if (!note.empty()) R.warnings.push_back("workers: " + note);
   RunnerOptions ro;
-  ro.workers = opt.workers;
+  ro.workers = workers;
   ro.cache_dir = opt.cache_dir;
   ro.progress = opt.progress;
   JobRunner runner(sim.fingerprint(), [&sim](const ParamMap& p) { return sim.run_job(p); }, ro);
@@ -293,8 +318,8 @@ DiagnosisResult diagnose(const DiagnosisDeck& deck, const MeasuredData& data, co
         if (c.affects(cd, theta)) runs.want(cd, e);
     }
   }
-  log(fmt::format("simulating {} runs ({} conditions, base and candidate levels) on {} worker(s)", runs.size(), n,
-                  opt.workers));
+  log(fmt::format("simulating {} runs ({} conditions, base and candidate levels) on {} worker(s){}", runs.size(), n,
+                  workers, deck.engine.liggghts() ? fmt::format(", LIGGGHTS 3.8 np {}", deck.engine.np) : ""));
   runs.run();
   for (const auto& cd : conditions)
     R.base.push_back(with_idle_torque(runs.get(cd, base_ext), deck_idle, cd.rpm, cd.blades));

@@ -31,15 +31,19 @@ JobRunner::JobRunner(std::string fingerprint, JobFunction fn, RunnerOptions opt)
   if (!fn_) throw std::logic_error("JobRunner without a job function");
 }
 
-std::string JobRunner::key_text(const ParamMap& params) const {
-  std::string s = "biotill-job v1\n" + fingerprint_ + "\n";
+std::string job_key_text(const std::string& fingerprint, const ParamMap& params) {
+  std::string s = "biotill-job v1\n" + fingerprint + "\n";
   for (const auto& [k, v] : params) s += fmt::format("{}={:.17g}\n", k, v);
   return s;
 }
 
-std::string JobRunner::key(const ParamMap& params) const {
-  return fmt::format("{:016x}", tillage::detail::fnv1a(key_text(params)));
+std::string job_key(const std::string& fingerprint, const ParamMap& params) {
+  return fmt::format("{:016x}", tillage::detail::fnv1a(job_key_text(fingerprint, params)));
 }
+
+std::string JobRunner::key_text(const ParamMap& params) const { return job_key_text(fingerprint_, params); }
+
+std::string JobRunner::key(const ParamMap& params) const { return job_key(fingerprint_, params); }
 
 fs::path JobRunner::cache_file(const ParamMap& params) const {
   return opt_.cache_dir.empty() ? fs::path{} : opt_.cache_dir / ("job-" + key(params) + ".json");

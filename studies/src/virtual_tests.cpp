@@ -18,6 +18,7 @@
 #include "biotill/studies/virtual_test.hpp"
 #include "biotill/tillage/chisel.hpp"
 #include "biotill/tillage/rotary.hpp"
+#include "biotill/tillage/rotary_liggghts.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 
 namespace biotill::studies {
@@ -235,6 +236,9 @@ VirtualTest rotary_test(const RotaryTestOptions& opt) {
   rs.wall_slots = opt.wall_slots;
   rs.threads = 1;
   tillage::plan_rotary(tillage::planned_bed(base), rs);  // input errors before any job runs
+  check_engine(opt.engine, "rotary test: engine", "rotary test: np");
+  // Laws LIGGGHTS cannot reproduce: refused by name before any job runs.
+  if (opt.engine.liggghts()) tillage::check_rotary_liggghts(tillage::planned_bed(base), rs);
 
   VirtualTest t;
   t.name = "rotary";
@@ -245,13 +249,14 @@ VirtualTest rotary_test(const RotaryTestOptions& opt) {
     mesh_hash = tillage::detail::fnv1a(m);
   }
   t.fingerprint = fmt::format("rotary v1 soil={} scale={} bed={} blade={} mesh={:x} rpm={:.17g} speed={:.17g} "
-                              "depth={:.17g} slots={} steady={}",
+                              "depth={:.17g} slots={} steady={}{}",
                               opt.soil, opt.scale, tillage::bed_key(base), opt.blade, mesh_hash, rs.rpm, rs.speed,
-                              rs.depth, rs.wall_slots, rs.steady_revolutions);
+                              rs.depth, rs.wall_slots, rs.steady_revolutions, engine_fingerprint(opt.engine));
   t.description = fmt::format("rotary tillage, {} blade, {} ({}), bin {:.0f} x {:.0f} x {:.0f} mm, {:g} rpm, {:g} m/s, "
-                              "{:.0f} mm",
+                              "{:.0f} mm{}",
                               opt.blade, opt.soil, opt.scale, base.size->length * 1e3, base.size->width * 1e3,
-                              base.size->depth * 1e3, rs.rpm, rs.speed, rs.depth * 1e3);
+                              base.size->depth * 1e3, rs.rpm, rs.speed, rs.depth * 1e3,
+                              opt.engine.liggghts() ? fmt::format(", LIGGGHTS 3.8 np {}", opt.engine.np) : "");
   for (const auto& s : sp) t.parameters.push_back(s.info);
   t.responses = {{"torque_Nm", "N m", "mean drive torque over the steady window"},
                  {"peak_torque_Nm", "N m", "largest drive torque sample in the window"},
@@ -263,11 +268,11 @@ VirtualTest rotary_test(const RotaryTestOptions& opt) {
   const BedSpecFn bed_spec = job_bed_spec(preset, sp, base, opt.seed);
   t.setup.key = [bed_spec](const ParamMap& params) { return tillage::bed_key(bed_spec(params, nullptr)); };
   t.setup.ready = [pool](const std::string& key) { return pool->ready(key); };
-  t.run = [bed_spec, rs, pool](const ParamMap& params) {
+  t.run = [bed_spec, rs, pool, engine = opt.engine, fingerprint = t.fingerprint](const ParamMap& params) {
     std::vector<std::pair<std::string, double>> run_only;
     tillage::SoilBed bed = pool->get(bed_spec(params, &run_only));
     for (const auto& [k, v] : run_only) apply_soil_parameter(bed.preset, k, v);
-    const tillage::RotaryResult r = tillage::run_rotary(bed, rs);
+    const tillage::RotaryResult r = run_rotary_job(engine, bed, rs, job_key(fingerprint, params));
     return ResponseMap{{"torque_Nm", r.mean_drive_torque},
                        {"peak_torque_Nm", r.peak_drive_torque},
                        {"power_kW", r.mean_power * 1e-3},

@@ -16,6 +16,7 @@
 
 #include "biotill/geometry/mesh.hpp"
 #include "biotill/studies/bed_pool.hpp"
+#include "biotill/studies/engine.hpp"
 #include "biotill/studies/jobs.hpp"
 #include "biotill/studies/model_extensions.hpp"
 
@@ -37,6 +38,7 @@ struct DiagnosisDeck {
   double rpm = 240, speed = 0.5, depth_mm = 100;  ///< defaults of absent factor columns
   int blades = 1;
   ModelExtensions ext;                  ///< extensions the deck already has
+  StudyEngine engine;                   ///< engine/np keys; case_dir set by the caller (default: temporary)
   std::filesystem::path source;         ///< for messages
 };
 
@@ -86,6 +88,10 @@ class ConditionSimulator {
   /// is added after the run), and back.
   ParamMap job_params(const Condition& c, const ModelExtensions& ext) const;
   ResponseMap run_job(const ParamMap& p) const;
+  /// With the liggghts engine: the export's refusal (naming the law, pair or
+  /// feature, e.g. the plough pan's bonds) of the base model plus `ext`; ""
+  /// when LIGGGHTS can run it, or with the bundled engine. Needs no bed.
+  std::string liggghts_problem(const ModelExtensions& ext) const;
 
  private:
   std::string mesh_source(const std::string& blade) const;

@@ -57,6 +57,12 @@ struct RunnerStats {
 
 using JobFunction = std::function<ResponseMap(const ParamMap&)>;
 
+/// The canonical text hashed into a job's key: "biotill-job v1", the
+/// fingerprint, then "name=%.17g" lines of the parameters.
+std::string job_key_text(const std::string& fingerprint, const ParamMap& params);
+/// Hex FNV-1a-64 of job_key_text (the cache file is job-<key>.json).
+std::string job_key(const std::string& fingerprint, const ParamMap& params);
+
 class JobRunner {
  public:
   /// `fingerprint`: everything besides the parameters that defines a result

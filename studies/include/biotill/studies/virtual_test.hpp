@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "biotill/studies/engine.hpp"
 #include "biotill/studies/jobs.hpp"
 #include "biotill/tillage/presets.hpp"
 
@@ -90,13 +91,18 @@ struct RotaryTestOptions {
   int wall_slots = 32;
   std::uint64_t seed = 1;       ///< bed seed of replicate 0 (replicate r uses seed + r)
   std::filesystem::path bed_cache;
+  StudyEngine engine;           ///< bundled or LIGGGHTS 3.8 (engine.hpp)
 };
 
 /// Rotary tillage test (`rotary`): one blade (tillage/rotary.hpp) in a
 /// prepared bed whose DEM values are the job's parameters, as the chisel
 /// test. Responses torque_Nm (mean drive torque over the steady window),
 /// peak_torque_Nm, power_kW, draft_N (soil force against travel),
-/// vertical_N, particles: any of them can be a calibration target.
+/// vertical_N, particles: any of them can be a calibration target. With
+/// engine liggghts every job runs in LIGGGHTS (all six responses come from
+/// its mesh force/torque series and the bed); a preset whose laws LIGGGHTS
+/// cannot reproduce is refused here (InputError naming the law), before
+/// any job.
 VirtualTest rotary_test(const RotaryTestOptions& opt);
 
 /// The soil-calibration tests of `biotill calib-test` as virtual tests
