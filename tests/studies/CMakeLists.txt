@@ -7,3 +7,7 @@ biotill_add_test(test_diagnosis_hidden
   DEPS biotill_studies fmt::fmt
   LOCK diagnosis_runs)
 add_dependencies(test_diagnosis_hidden biotill)
+biotill_add_test(test_studies_liggghts
+  SOURCES test_studies_liggghts.cpp
+  DEPS biotill_studies)
+add_dependencies(test_studies_liggghts biotill)
