@@ -185,6 +185,11 @@ LiggghtsRunSummary run_liggghts(const Deck& deck, const fs::path& out_dir, const
     if (geteuid() == 0) argv.push_back("--allow-run-as-root");
     // OpenMPI counts cores as slots; more processes than cores need this.
     if (unsigned(opt.np) > std::max(1u, std::thread::hardware_concurrency())) argv.push_back("--oversubscribe");
+    // A rank waiting for its neighbours yields its core instead of spinning:
+    // on a machine shared with other work (or with concurrent study jobs)
+    // a spinning rank took the core its neighbour needed, and np 2 ran 3-7x
+    // slower than np 1 (docs/liggghts.md "MPI, root, installation").
+    argv.insert(argv.end(), {"--mca", "mpi_yield_when_idle", "1"});
     argv.insert(argv.end(), {"-np", std::to_string(opt.np)});
   }
   argv.insert(argv.end(), {opt.liggghts, "-in", c.script, "-echo", "none", "-nocite", "-log", "log.liggghts"});

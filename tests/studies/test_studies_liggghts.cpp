@@ -158,6 +158,23 @@ TEST(StudiesLiggghts, DiagnosisDeckEngineKeys) {
   EXPECT_TRUE(listed_engine && listed_np);
 }
 
+// A candidate cause LIGGGHTS cannot reproduce, named in --candidates: exit 2
+// before any run (no job results, no LIGGGHTS case).
+TEST(StudiesLiggghts, DiagnoseRefusesANamedCandidateLiggghtsCannotRun) {
+  const fs::path dir = scratch("diagnose"), out = dir / "out";
+  std::ofstream(dir / "deck.yaml") << "soil: hm-cohesive-loam\nbin: 400x150x160\nengine: liggghts\nnp: 1\n";
+  std::ofstream(dir / "measured.csv") << "blade,rpm,speed_m_s,depth_mm,blades,torque_Nm\n"
+                                         "it245,240,0.5,60,1,5\nit245,240,0.5,100,1,9\n";
+  const auto r = test::run_cli("diagnose --measured " + (dir / "measured.csv").string() + " --deck " +
+                               (dir / "deck.yaml").string() + " --candidates plough-pan --no-cache --out " +
+                               out.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("candidate 'plough-pan' on engine liggghts"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bonds"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("simulating"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "liggghts"));
+}
+
 TEST(StudiesLiggghts, WorkersTimesNpStayWithinTheCores) {
   StudyEngine e;
   std::string note;
