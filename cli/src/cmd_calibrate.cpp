@@ -72,6 +72,7 @@ int run(const CalibrateArgs& a) {
     o.engine.np = a.engine.np;
     if (!a.out.empty()) o.engine.case_dir = std::filesystem::path(a.out) / "liggghts";
     test = studies::rotary_test(o);
+    studies::check_engine_installed(o.engine);
     std::string note;
     workers = studies::engine_workers(o.engine, a.workers, std::thread::hardware_concurrency(), &note);
     if (!note.empty()) warn("calibrate: " + note);
@@ -133,7 +134,8 @@ Runner setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--target", a->target, "RESPONSE=VALUE to hit, e.g. draft_N=712 (unit in the response name)");
   sub.add_option("--params", a->params, "YAML file of the parameters and their screening levels (docs/studies.md)");
-  sub.add_option("--soil", a->soil, "chisel: soil preset (yrd-loam, tobacco-clay, sandy-loam-stones, xinjiang-sand)")
+  sub.add_option("--soil", a->soil, "chisel/rotary: soil preset (yrd-loam, tobacco-clay, sandy-loam-stones, xinjiang-sand, hm-cohesive-loam; "
+                 "only hm-cohesive-loam runs with --engine liggghts)")
       ->capture_default_str();
   sub.add_option("--scale", a->scale, "chisel: quick (16 mm particles) or paper")->capture_default_str();
   sub.add_option("--bin", a->bin, "chisel: bin LENGTHxWIDTHxDEPTH in mm (default: quick 1000x300x250)");

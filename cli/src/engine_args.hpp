@@ -1,6 +1,7 @@
 #pragma once
-// --engine bundled|liggghts and --np N, shared by `biotill sim` and
-// `biotill till` (docs/liggghts.md).
+// --engine bundled|liggghts and --np N, shared by `biotill sim`,
+// `biotill till` and `biotill calibrate --test rotary` (docs/liggghts.md,
+// docs/studies.md "Engines").
 #include <string>
 
 #include <CLI/CLI.hpp>

@@ -293,6 +293,7 @@ DiagnosisResult diagnose(const DiagnosisDeck& deck, const MeasuredData& data, co
         break;
       }
     }
+  check_engine_installed(deck.engine);  // after the input checks, before the first run
   std::string note;
   const int workers = engine_workers(deck.engine, opt.workers, std::thread::hardware_concurrency(), &note);
   if (!note.empty()) R.warnings.push_back("workers: " + note);

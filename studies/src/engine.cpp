@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "biotill/common/error.hpp"
+#include "biotill/dem/liggghts_run.hpp"
 #include "biotill/tillage/rotary_liggghts.hpp"
 
 namespace biotill::studies {
@@ -36,6 +37,17 @@ int engine_workers(const StudyEngine& e, int workers, unsigned cores, std::strin
     *note = fmt::format("{} workers x np {} = {} LIGGGHTS processes on {} cores: running {} job(s) at a time", workers,
                         e.np, workers * e.np, c, fit);
   return fit;
+}
+
+void check_engine_installed(const StudyEngine& e) {
+  if (!e.liggghts()) return;
+  for (const char* exe : {"liggghts", "mpirun"}) {
+    if (std::string(exe) == "mpirun" && e.np == 1) continue;
+    if (!dem::liggghts_available(exe))
+      throw IoError(fmt::format("cannot run LIGGGHTS: '{}' is not on PATH (Debian: apt-get install liggghts "
+                                "openmpi-bin)",
+                                exe));
+  }
 }
 
 tillage::RotaryResult run_rotary_job(const StudyEngine& e, const tillage::SoilBed& bed, const tillage::RotarySpec& rs,

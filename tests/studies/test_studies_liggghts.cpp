@@ -12,6 +12,7 @@
 #include "../cli/run_cli.hpp"
 #include "biotill/common/error.hpp"
 #include "biotill/dem/liggghts_run.hpp"
+#include "biotill/studies/calibration.hpp"
 #include "biotill/studies/condition_simulator.hpp"
 #include "biotill/studies/engine.hpp"
 #include "biotill/studies/virtual_test.hpp"
@@ -220,6 +221,45 @@ TEST(StudiesLiggghts, RotaryJobOnLiggghtsGivesTheBundledTorque) {
   }
   // The job ran in its own case folder, named by its cache key.
   EXPECT_TRUE(fs::exists(cases / ("job-" + job_key(tl.fingerprint, p)) / "liggghts" / "liggghts" / "in.deck"));
+}
+
+// Two LIGGGHTS jobs on two workers at once: each in its own case folder,
+// each its own result (soil-steel friction 0.3 vs 0.6 on one bed), both
+// cached; the bundled engine with the same cache folder reads none of them.
+TEST(StudiesLiggghts, ConcurrentJobsHaveTheirOwnCasesAndCacheEntries) {
+  if (!dem::liggghts_available("liggghts") || !dem::liggghts_available("mpirun"))
+    GTEST_SKIP() << "liggghts or mpirun is not installed (apt-get install liggghts openmpi-bin; "
+                    "scripts/install-deps.sh)";
+  const fs::path beds = scratch("beds2"), cases = scratch("cases2"), cache = scratch("jobs2");
+  RotaryTestOptions ol = hm_case("liggghts");
+  ol.bed_cache = beds;
+  ol.engine.case_dir = cases;
+  const VirtualTest tl = rotary_test(ol);
+  RunnerOptions ro;
+  ro.workers = 2;
+  ro.cache_dir = cache;
+  JobRunner runner = make_runner(tl, ro);
+  const std::vector<Job> jobs{{"lo", {{kReplicateKey, 0}, {"soil_steel_friction", 0.3}}},
+                              {"hi", {{kReplicateKey, 0}, {"soil_steel_friction", 0.6}}}};
+  const auto r = runner.run(jobs);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(runner.stats().computed, 2u);
+  for (const auto& j : jobs) {
+    EXPECT_TRUE(fs::exists(cases / ("job-" + runner.key(j.params)) / "liggghts" / "liggghts" / "log.liggghts")) << j.name;
+    EXPECT_TRUE(fs::exists(runner.cache_file(j.params))) << j.name;
+  }
+  EXPECT_NE(r[0].at("torque_Nm"), r[1].at("torque_Nm"));  // each job its own run, not a copy
+  EXPECT_EQ(r[0].at("particles"), r[1].at("particles"));  // on one bed
+  JobRunner again = make_runner(tl, ro);
+  EXPECT_EQ(again.run(jobs)[1].at("torque_Nm"), r[1].at("torque_Nm"));
+  EXPECT_EQ(again.stats().cached, 2u);
+  RotaryTestOptions ob = ol;
+  ob.engine = {};
+  const VirtualTest tb = rotary_test(ob);
+  JobRunner bundled = make_runner(tb, ro);
+  bundled.run({jobs[0]});
+  EXPECT_EQ(bundled.stats().computed, 1u);  // a LIGGGHTS result is never read for the bundled engine
+  EXPECT_EQ(bundled.stats().cached, 0u);
 }
 
 }  // namespace

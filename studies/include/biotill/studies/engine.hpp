@@ -37,6 +37,11 @@ std::string engine_fingerprint(const StudyEngine& e);
 /// empty when nothing is.
 int engine_workers(const StudyEngine& e, int workers, unsigned cores, std::string* note);
 
+/// IoError naming the missing program when the engine is liggghts and
+/// `liggghts` (or, for np > 1, `mpirun`) is not on PATH: a study checks it
+/// before its first job instead of failing every job.
+void check_engine_installed(const StudyEngine& e);
+
 /// One rotary job: run_rotary, or run_rotary_liggghts into the job's case
 /// folder (job_key: the job's cache key).
 tillage::RotaryResult run_rotary_job(const StudyEngine& e, const tillage::SoilBed& bed, const tillage::RotarySpec& rs,
