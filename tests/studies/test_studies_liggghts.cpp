@@ -262,5 +262,49 @@ TEST(StudiesLiggghts, ConcurrentJobsHaveTheirOwnCasesAndCacheEntries) {
   EXPECT_EQ(bundled.stats().cached, 0u);
 }
 
+// `biotill diagnose` with `engine: liggghts` end to end: two conditions,
+// the analytic idle-torque candidate only (no runs beyond the base), the
+// same --cache as a bundled diagnosis before it: the LIGGGHTS runs are
+// computed (not read from the bundled results), each in its own case, and
+// their torques agree with the bundled ones within 10 % (as the rotary job).
+TEST(StudiesLiggghts, DiagnoseRunsItsConditionsOnLiggghts) {
+  if (!dem::liggghts_available("liggghts") || !dem::liggghts_available("mpirun"))
+    GTEST_SKIP() << "liggghts or mpirun is not installed (apt-get install liggghts openmpi-bin; "
+                    "scripts/install-deps.sh)";
+  const fs::path dir = scratch("diagnose_run"), cache = dir / "jobs", beds = dir / "beds";
+  std::ofstream(dir / "measured.csv") << "blade,rpm,speed_m_s,depth_mm,blades,torque_Nm\n"
+                                         "it245,240,0.5,80,1,9\nit245,240,0.5,100,1,12\n";
+  auto diagnose = [&](const std::string& engine) {
+    const fs::path deck = dir / (engine + ".yaml"), out = dir / engine;
+    std::ofstream(deck) << "soil: hm-cohesive-loam\nbin: 400x150x160\nengine: " << engine << "\n";
+    const auto r = test::run_cli("diagnose --measured " + (dir / "measured.csv").string() + " --deck " +
+                                 deck.string() + " --candidates idle-torque --workers 2 --cache " + cache.string() +
+                                 " --bed-cache " + beds.string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("(2 runs computed, 0 cached"), std::string::npos) << r.out;
+    // errors.csv: ...,simulated,rel_error_percent per row.
+    std::vector<double> sim;
+    std::ifstream in(out / "errors.csv");
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] == '#' || line.rfind("line,", 0) == 0) continue;
+      const auto b = line.rfind(','), a = line.rfind(',', b - 1);
+      sim.push_back(std::stod(line.substr(a + 1, b - a - 1)));
+    }
+    return sim;
+  };
+  const std::vector<double> b = diagnose("bundled"), l = diagnose("liggghts");
+  ASSERT_EQ(b.size(), 2u);
+  ASSERT_EQ(l.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    RecordProperty("torque_" + std::to_string(k), std::to_string(b[k]) + " bundled, " + std::to_string(l[k]) + " liggghts");
+    EXPECT_GT(b[k], 2.0);
+    EXPECT_NEAR(l[k], b[k], 0.1 * b[k]) << "row " << k;
+  }
+  int cases = 0;
+  for (const auto& e : fs::directory_iterator(dir / "liggghts" / "liggghts")) cases += e.path().filename().string().rfind("job-", 0) == 0;
+  EXPECT_EQ(cases, 2);
+  EXPECT_FALSE(fs::exists(dir / "bundled" / "liggghts"));
+}
+
 }  // namespace
 }  // namespace biotill::studies
