@@ -222,8 +222,7 @@ ConditionSimulator::ConditionSimulator(DiagnosisDeck deck, const std::vector<Con
   if (!why.empty()) throw InputError("deck '" + deck_.source.string() + "': engine liggghts: " + why);
 }
 
-/// The run of `run` up to the engine: bed (planned or prepared) with the
-/// extensions applied, and the spec.
+// The rotary spec of a condition (run and liggghts_problem).
 namespace {
 tillage::RotarySpec condition_spec(const DiagnosisDeck& deck, const Condition& c, const geometry::TriMesh& mesh,
                                    bool roller) {
