@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "biotill/common/error.hpp"
 #include "biotill/studies/calibration.hpp"
 #include "biotill/studies/report.hpp"
 #include "biotill/studies/virtual_test.hpp"
 #include "commands.hpp"
+#include "engine_args.hpp"
 #include "job_progress.hpp"
 #include "soil_bin_args.hpp"
 
@@ -33,9 +35,14 @@ struct CalibrateArgs {
   std::string blade = "it245";
   double rpm = 240;
   bool depth_given = false, speed_given = false;
+  EngineArgs engine;
 };
 
 int run(const CalibrateArgs& a) {
+  check_bundled_np(a.engine, "calibrate", "use --workers for the bundled engine");
+  if (a.engine.liggghts() && a.test != "rotary")
+    throw InputError("calibrate: --engine liggghts runs the rotary test only (--test rotary), not --test " + a.test);
+  int workers = a.workers;
   studies::VirtualTest test;
   if (a.test == "chisel") {
     studies::ChiselTestOptions o;
@@ -61,7 +68,14 @@ int run(const CalibrateArgs& a) {
     o.speed = a.speed_given ? a.speed : 0.5;
     o.seed = a.seed;
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
+    o.engine.name = a.engine.engine;
+    o.engine.np = a.engine.np;
+    if (!a.out.empty()) o.engine.case_dir = std::filesystem::path(a.out) / "liggghts";
     test = studies::rotary_test(o);
+    studies::check_engine_installed(o.engine);
+    std::string note;
+    workers = studies::engine_workers(o.engine, a.workers, std::thread::hardware_concurrency(), &note);
+    if (!note.empty()) warn("calibrate: " + note);
   } else if (a.test == "repose" || a.test == "shear" || a.test == "slide") {
     test = studies::calibration_sample_test(a.test, a.soil, a.scale, a.seed);
   } else if (a.test == "analytic") {
@@ -75,7 +89,7 @@ int run(const CalibrateArgs& a) {
   if (a.out.empty()) throw InputError("--out: missing (the output folder)");
 
   studies::RunnerOptions ro;
-  ro.workers = a.workers;
+  ro.workers = workers;
   ro.cache_dir = a.no_cache ? std::filesystem::path{}
                             : !a.cache.empty() ? std::filesystem::path(a.cache)
                                                : std::filesystem::path(a.out) / "jobs";
@@ -91,7 +105,7 @@ int run(const CalibrateArgs& a) {
   co.screening_only = a.screening_only;
   co.log = [](const std::string& m) { info(m); };
   info(fmt::format("calibrating {} to {} = {:g} ({} parameters, {} worker(s), cache {})", test.description,
-                   target.response, target.value, study.parameters.size(), a.workers,
+                   target.response, target.value, study.parameters.size(), workers,
                    ro.cache_dir.empty() ? "off" : ro.cache_dir.string()));
   const studies::CalibrationResult r = studies::calibrate(test, study, target, runner, co);
   for (const auto& w : r.warnings) warn(w);
@@ -120,7 +134,8 @@ Runner setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--target", a->target, "RESPONSE=VALUE to hit, e.g. draft_N=712 (unit in the response name)");
   sub.add_option("--params", a->params, "YAML file of the parameters and their screening levels (docs/studies.md)");
-  sub.add_option("--soil", a->soil, "chisel: soil preset (yrd-loam, tobacco-clay, sandy-loam-stones, xinjiang-sand)")
+  sub.add_option("--soil", a->soil, "chisel/rotary: soil preset (yrd-loam, tobacco-clay, sandy-loam-stones, xinjiang-sand, hm-cohesive-loam; "
+                 "only hm-cohesive-loam runs with --engine liggghts)")
       ->capture_default_str();
   sub.add_option("--scale", a->scale, "chisel: quick (16 mm particles) or paper")->capture_default_str();
   sub.add_option("--bin", a->bin, "chisel: bin LENGTHxWIDTHxDEPTH in mm (default: quick 1000x300x250)");
@@ -151,7 +166,10 @@ Runner setup(CLI::App& sub) {
       ->check(CLI::PositiveNumber);
   sub.add_option("--ascent-steps", a->ascent_steps, "Most ascent steps")->capture_default_str()->check(CLI::PositiveNumber);
   sub.add_option("--centre", a->centre, "CCD centre replicates (seed 000: 5; each a new bed for the chisel)")->capture_default_str()->check(CLI::NonNegativeNumber);
-  sub.add_option("--out", a->out, "Output folder: report.md, CSVs, PNGs, calibrated.yaml, summary.json");
+  add_engine_options(sub, a->engine);
+  sub.add_option("--out", a->out,
+                 "Output folder: report.md, CSVs, PNGs, calibrated.yaml, summary.json; liggghts/job-KEY/ cases with "
+                 "--engine liggghts");
   CLI::App* app = &sub;
   return [a, app]() {
     a->depth_given = app->get_option("--depth")->count() > 0;
