@@ -136,7 +136,8 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int b = 0; b < nblocks; ++b) {
     const int lo = b * kBlock, hi = std::min(n, lo + kBlock);
-    std::vector<int>& out = block[b];
+    std::vector<int> out;  // local while it grows (block's headers share cache lines)
+    out.swap(block[b]);
     out.clear();
     for (int i = lo; i < hi; ++i) {
       const std::size_t first = out.size();
@@ -162,6 +163,7 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
       std::sort(out.begin() + first, out.end());
       offset[i + 1] = int(out.size() - first);
     }
+    out.swap(block[b]);
   }
   for (int i = 0; i < n; ++i) offset[i + 1] += offset[i];
   j.resize(offset[n]);

@@ -37,8 +37,10 @@ void Simulation::pair_rows() {
   const int* Body = p_.body.data();
   const Vec3 g = cfg_.gravity;
   long touching = 0;
-#pragma omp for schedule(dynamic, 256) nowait
-  for (int i = 0; i < n; ++i) {
+  // Blocks of rows claimed as in pair_rows_batched (no barrier at the end).
+  const int tid = omp_get_thread_num();
+  for (int b; (b = pair_claims_.next(tid)) >= 0;)
+  for (int i = b * kPairRows; i < std::min(n, (b + 1) * kPairRows); ++i) {
     const Vec3 xi = X[i], vi = Vv[i], wi = W[i];
     const double ri = Rad[i], mi = Mass[i];
     const int ti = Type[i];
@@ -88,9 +90,8 @@ void Simulation::pair_rows() {
 template <int kC, int kR>
 void Simulation::pair_rows_batched() {
   constexpr int L = detail::kPairLanes;
-  constexpr int kRows = 64;  // rows per block
+  constexpr int kRows = kPairRows;  // rows per block
   const int n = int(p_.size());
-  const int nblocks = (n + kRows - 1) / kRows;
   const double dt = cfg_.dt;
   const double gap = gap_;
   const Vec3* X = p_.x.data();
@@ -146,8 +147,10 @@ void Simulation::pair_rows_batched() {
     }
     nl = 0;
   };
-#pragma omp for schedule(dynamic, 4) nowait
-  for (int b = 0; b < nblocks; ++b) {
+  // Blocks claimed from contiguous per-thread ranges (detail/block_claims.hpp;
+  // reset in compute_forces), no barrier at the end.
+  const int tid = omp_get_thread_num();
+  for (int b; (b = pair_claims_.next(tid)) >= 0;) {
     const int i0 = b * kRows, i1 = std::min(n, i0 + kRows);
     for (int i = i0; i < i1; ++i) {
       const Vec3 xi = X[i], vi = V[i], wi = W[i];
@@ -272,6 +275,7 @@ void Simulation::compute_forces(bool final_kick) {
   wall_part_.assign(std::size_t(nb) * nw, Vec3{});  // capacity kept: no allocation per step
   if (int(pair_scratch_.size()) < cfg_.threads) pair_scratch_.resize(std::size_t(cfg_.threads));
   pair_contacts_ = 0;  // counted by the pair loops (integer sums: thread-count free)
+  pair_claims_.reset((n + kPairRows - 1) / kPairRows, cfg_.threads);
   int failed = 0;
   std::string failure;
   // One parallel region per force pass (a barrier between the loops that

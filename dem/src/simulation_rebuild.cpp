@@ -87,7 +87,11 @@ void Simulation::build_wall_candidates(double rmax) {
 #pragma omp single
     nblocks = nb;
     const int lo = int(std::int64_t(n) * b / nb), hi = int(std::int64_t(n) * (b + 1) / nb);
-    std::vector<std::int64_t>& out = buf[b];
+    // The thread's buffer moved into a local vector while it grows: the
+    // vector headers in buf share cache lines, and a push_back through them
+    // bounced the line between the cores.
+    std::vector<std::int64_t> out;
+    out.swap(buf[b]);
     out.clear();
     std::vector<int> near;
     for (int i = lo; i < hi; ++i) {
@@ -107,6 +111,7 @@ void Simulation::build_wall_candidates(double rmax) {
       }
       cand_off_[i + 1] = int(out.size() - first);
     }
+    out.swap(buf[b]);
   }
   for (int i = 0; i < n; ++i) cand_off_[i + 1] += cand_off_[i];
   cand_.resize(cand_off_[n]);

@@ -48,11 +48,13 @@ bool Simulation::pair_list_complete(double dmax) {
   if (int(runs.size()) < nblocks) runs.resize(std::size_t(nblocks));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(cfg_.threads)
   for (int b = 0; b < nblocks; ++b) {
-    std::vector<int>& r = runs[std::size_t(b)];
+    std::vector<int> r;  // local while it grows (the headers in runs share cache lines)
+    r.swap(runs[std::size_t(b)]);
     r.clear();
     const int i1 = std::min(n, (b + 1) * kBlock);
     for (int i = b * kBlock; i < i1; ++i)
       if (norm2(p_.x[i] - x_ref_[i]) > t2) r.push_back(i);
+    r.swap(runs[std::size_t(b)]);
   }
   for (int b = 0; b < nblocks; ++b) fast.insert(fast.end(), runs[std::size_t(b)].begin(), runs[std::size_t(b)].end());
   // Beyond a few per cent of the bed the check would cost about a rebuild.

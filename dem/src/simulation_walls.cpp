@@ -133,7 +133,11 @@ void Simulation::wall_rows(int& failed, std::string& failure) {
   WallSlot fresh[kMaxWallSlots];
 #pragma omp for schedule(dynamic, 1) nowait
   for (int b = 0; b < nb; ++b) {
-    Vec3* acc = nw > 0 ? &wall_part_[std::size_t(b) * nw] : nullptr;
+    // Block sums kept on the stack and stored once: neighbouring blocks'
+    // sums share cache lines, which two threads would bounce (nw <= 64,
+    // add_plane / add_mesh).
+    Vec3 acc[64];
+    std::fill(acc, acc + nw, Vec3{});
     for (int i = b * kWallBlock; i < std::min(n, (b + 1) * kWallBlock); ++i) {
       if (cand_off_.empty() || cand_off_[i] == cand_off_[i + 1]) {
         slot_count_[i] = 0;
@@ -163,6 +167,7 @@ void Simulation::wall_rows(int& failed, std::string& failure) {
         }
       }
     }
+    std::copy(acc, acc + nw, wall_part_.begin() + std::ptrdiff_t(b) * nw);
   }
 }
 

@@ -13,6 +13,7 @@
 #include "biotill/dem/clump_bodies.hpp"
 #include "biotill/dem/contact/parallel_bond.hpp"
 #include "biotill/dem/contact_table.hpp"
+#include "biotill/dem/detail/block_claims.hpp"
 #include "biotill/dem/detail/pair_batch.hpp"
 #include "biotill/dem/mesh_wall.hpp"
 #include "biotill/dem/neighbor_list.hpp"
@@ -202,6 +203,8 @@ class Simulation {
     detail::PairLanesOut out;
   };
   std::vector<PairScratch> pair_scratch_;
+  static constexpr int kPairRows = 64;  // rows per block of pair_rows_batched
+  detail::BlockClaims pair_claims_;     // its blocks' distribution over the threads
   std::vector<char> type_used_;
   long pair_contacts_ = -1;  // touching pairs of the last force pass (-1: unknown, count from the buffers)  // per material: a particle of it exists (set at each rebuild)
   std::vector<Vec3> x_ref_;   // positions at the last rebuild
