@@ -3,21 +3,36 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 namespace biotill::dem {
 
-double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int threads) {
+double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int threads,
+                  detail::BlockClaims* claims) {
   const int n = int(p.size());
   const double h = 0.5 * dt;
   double maxd2 = 0;  // max is exact, so this reduction is thread-count independent
-// Dynamic chunks: per-particle work, so the schedule cannot change results,
-// and a slower core (shared virtual CPUs differ by up to 1.5x) takes fewer.
-#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads) reduction(max : maxd2)
-  for (int i = 0; i < n; ++i) {
+  auto one = [&](int i, double& m2) {
     p.v[i] += (h * p.inv_mass[i]) * p.f[i];
     p.w[i] += (h * p.inv_inertia[i]) * p.t[i];
     p.x[i] += dt * p.v[i];
-    maxd2 = std::max(maxd2, norm2(p.x[i] - x_ref[i]));
+    m2 = std::max(m2, norm2(p.x[i] - x_ref[i]));
+  };
+  if (claims) {  // the force pass's contiguous per-thread ranges (detail/block_claims.hpp)
+    constexpr int kBlock = 2048;
+    claims->reset((n + kBlock - 1) / kBlock, threads);
+#pragma omp parallel num_threads(threads) reduction(max : maxd2)
+    {
+      const int tid = omp_get_thread_num();
+      for (int b; (b = claims->next(tid)) >= 0;)
+        for (int i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) one(i, maxd2);
+    }
+    return std::sqrt(maxd2);
   }
+// Dynamic chunks: per-particle work, so the schedule cannot change results,
+// and a slower core (shared virtual CPUs differ by up to 1.5x) takes fewer.
+#pragma omp parallel for schedule(dynamic, 2048) num_threads(threads) reduction(max : maxd2)
+  for (int i = 0; i < n; ++i) one(i, maxd2);
   return std::sqrt(maxd2);
 }
 

@@ -113,7 +113,7 @@ void Simulation::move_walls() {
 
 void Simulation::step() {
   ensure_forces();
-  double dmax = kick_drift(p_, x_ref_, cfg_.dt, cfg_.threads);
+  double dmax = kick_drift(p_, x_ref_, cfg_.dt, cfg_.threads, &drift_claims_);
   if (bodies_.size() > 0) {
     bodies_.kick(cfg_.dt, cfg_.threads);
     dmax = std::max(dmax, bodies_.drift(p_, x_ref_, cfg_.dt, cfg_.threads));

@@ -225,14 +225,17 @@ void Simulation::dispatch_pair_rows() {
   pair_rows<-1, -1, -1, -1>();
 }
 
-// Worksharing loop after the pair and wall loops (barrier before it):
+// Loop after the pair and wall loops (barrier before it), last in the region:
 // fixed-order per-particle reduction: gravity and own entries (pair_rows),
 // then transposed entries, then walls; optionally the closing half kick.
 void Simulation::reduce_rows(bool final_kick) {
   const int n = int(p_.size());
   const double h = 0.5 * cfg_.dt;
-#pragma omp for schedule(dynamic, 1024)
-  for (int i = 0; i < n; ++i) {
+  // Blocks from the same contiguous per-thread ranges as the pair loop (a
+  // thread mostly reads what it wrote there); the region's end is the barrier.
+  const int tid = omp_get_thread_num();
+  for (int b; (b = reduce_claims_.next(tid)) >= 0;)
+  for (int i = b * kReduceBlock; i < std::min(n, (b + 1) * kReduceBlock); ++i) {
     Vec3 f = p_.f[i], t = p_.t[i];  // gravity + own entries, from pair_rows
     for (int q = nl_.t_offset[i]; q < nl_.t_offset[i + 1]; ++q) {
       const PairForce& pf = pair_force_[q];
@@ -276,6 +279,8 @@ void Simulation::compute_forces(bool final_kick) {
   if (int(pair_scratch_.size()) < cfg_.threads) pair_scratch_.resize(std::size_t(cfg_.threads));
   pair_contacts_ = 0;  // counted by the pair loops (integer sums: thread-count free)
   pair_claims_.reset((n + kPairRows - 1) / kPairRows, cfg_.threads);
+  wall_claims_.reset(nb, cfg_.threads);
+  reduce_claims_.reset((n + kReduceBlock - 1) / kReduceBlock, cfg_.threads);
   int failed = 0;
   std::string failure;
   // One parallel region per force pass (a barrier between the loops that

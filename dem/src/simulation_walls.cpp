@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include <omp.h>
+
 #include "biotill/common/error.hpp"
 #include "biotill/dem/simulation.hpp"
 
@@ -131,8 +133,9 @@ void Simulation::wall_rows(int& failed, std::string& failure) {
   const int nw = np + 2 * nm;
   const int nb = (n + kWallBlock - 1) / kWallBlock;
   WallSlot fresh[kMaxWallSlots];
-#pragma omp for schedule(dynamic, 1) nowait
-  for (int b = 0; b < nb; ++b) {
+  (void)nb;  // wall_claims_ holds the blocks (reset in compute_forces); no barrier at the end
+  const int tid = omp_get_thread_num();
+  for (int b; (b = wall_claims_.next(tid)) >= 0;) {
     // Block sums kept on the stack and stored once: neighbouring blocks'
     // sums share cache lines, which two threads would bounce (nw <= 64,
     // add_plane / add_mesh).

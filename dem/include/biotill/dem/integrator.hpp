@@ -1,13 +1,19 @@
 #pragma once
 // Velocity Verlet for spheres (LIGGGHTS fix nve/sphere): half kick, drift,
 // forces at the new positions with half-step velocities, half kick.
+#include <vector>
+
+#include "biotill/dem/detail/block_claims.hpp"
 #include "biotill/dem/particles.hpp"
 
 namespace biotill::dem {
 
 /// v += dt/2 f/m, w += dt/2 t/I, then x += dt v. Returns the largest
-/// displacement (m) since the positions in 'x_ref' (same indexing).
-double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int threads);
+/// displacement (m) since the positions in 'x_ref' (same indexing). With
+/// `claims`, blocks go to the threads as in the force pass (contiguous
+/// per-thread ranges, detail/block_claims.hpp); the result is the same.
+double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int threads,
+                  detail::BlockClaims* claims = nullptr);
 /// v += dt/2 f/m, w += dt/2 t/I.
 void kick(Particles& p, double dt, int threads);
 

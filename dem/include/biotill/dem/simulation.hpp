@@ -205,6 +205,8 @@ class Simulation {
   std::vector<PairScratch> pair_scratch_;
   static constexpr int kPairRows = 64;  // rows per block of pair_rows_batched
   detail::BlockClaims pair_claims_;     // its blocks' distribution over the threads
+  static constexpr int kReduceBlock = 1024;  // particles per block of reduce_rows
+  detail::BlockClaims wall_claims_, reduce_claims_, drift_claims_;  // wall_rows, reduce_rows, kick_drift
   std::vector<char> type_used_;
   long pair_contacts_ = -1;  // touching pairs of the last force pass (-1: unknown, count from the buffers)  // per material: a particle of it exists (set at each rebuild)
   std::vector<Vec3> x_ref_;   // positions at the last rebuild
