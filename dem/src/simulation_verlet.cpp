@@ -87,22 +87,38 @@ bool Simulation::pair_list_complete(double dmax) {
     const auto it = std::lower_bound(first, last, b);
     return it != last && *it == b;
   };
-  for (const auto& [key, i] : keyed) {
+  // Each fast particle's check is independent: in parallel, the answer an
+  // OR over them (thread-count free); a found pair stops the others early.
+  const int nk = int(keyed.size());
+  int missing = 0;
+#pragma omp parallel for schedule(dynamic, 64) num_threads(cfg_.threads) reduction(|| : missing)
+  for (int q = 0; q < nk; ++q) {
+    bool found = false;
+#pragma omp atomic read
+    found = verlet_stop_;
+    if (found) continue;
+    const int i = keyed[std::size_t(q)].second;
     const Vec3 xi = p_.x[i];
     const std::int64_t ix = cell(xi, 0), iy = cell(xi, 1), iz = cell(xi, 2);
-    for (std::int64_t z = iz - 1; z <= iz + 1; ++z)
-      for (std::int64_t y = iy - 1; y <= iy + 1; ++y) {
+    for (std::int64_t z = iz - 1; z <= iz + 1 && !found; ++z)
+      for (std::int64_t y = iy - 1; y <= iy + 1 && !found; ++y) {
         const std::int64_t row = (z * ny + y) * nx;
         auto it = std::lower_bound(keyed.begin(), keyed.end(), std::make_pair(row + ix - 1, -1));
-        for (; it != keyed.end() && it->first <= row + ix + 1; ++it) {
+        for (; it != keyed.end() && it->first <= row + ix + 1 && !found; ++it) {
           const int j = it->second;
           if (j <= i || (p_.body[i] >= 0 && p_.body[j] == p_.body[i])) continue;
           const double reach = p_.radius[i] + p_.radius[j] + gap_;
-          if (norm2(xi - p_.x[j]) < reach * reach && !listed(i, j)) return false;
+          found = norm2(xi - p_.x[j]) < reach * reach && !listed(i, j);
         }
       }
+    if (found) {
+      missing = 1;
+#pragma omp atomic write
+      verlet_stop_ = true;
+    }
   }
-  return true;
+  verlet_stop_ = false;
+  return !missing;
 }
 
 bool Simulation::wall_candidates_stale(double dmax) const {

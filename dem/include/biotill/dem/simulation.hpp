@@ -214,6 +214,7 @@ class Simulation {
   double cand_excess_ = 0;    // max |x_cref_ - x_ref_|, m
   std::vector<int> verlet_fast_;                              // pair_list_complete scratch
   std::vector<std::vector<int>> verlet_runs_;                 // pair_list_complete: per-block fast particles
+  bool verlet_stop_ = false;                                  // pair_list_complete: a missing pair was found
   std::vector<std::pair<std::int64_t, int>> verlet_keyed_;  // pair_list_complete scratch
   std::vector<int> index_of_id_;
   // Wall contacts: cfg_.wall_slots per particle, with per-slot results.
