@@ -11,6 +11,18 @@ namespace biotill::dem {
 
 namespace {
 std::int64_t mesh_key(int m, int t) { return (std::int64_t(m + 1) << 32) | std::int64_t(t); }
+
+// to = from, split over the threads (a serial copy of every position at
+// each rebuild and wall search was a visible serial share of the step).
+void copy_positions(const std::vector<Vec3>& from, std::vector<Vec3>& to, int threads) {
+  to.resize(from.size());
+  const std::ptrdiff_t n = std::ptrdiff_t(from.size());
+#pragma omp parallel num_threads(threads)
+  {
+    const std::ptrdiff_t nt = omp_get_num_threads(), t = omp_get_thread_num();
+    std::copy(from.begin() + n * t / nt, from.begin() + n * (t + 1) / nt, to.begin() + n * t / nt);
+  }
+}
 }  // namespace
 
 void Simulation::rebuild() {
@@ -49,7 +61,7 @@ void Simulation::rebuild() {
   nl_.rebuild_keep_history(p_, skin_ + gap_, cfg_.threads, reorder ? &order : nullptr);
   pair_force_.resize(nl_.num_pairs());
   index_bonds();
-  x_ref_ = p_.x;
+  copy_positions(p_.x, x_ref_, cfg_.threads);
   build_wall_candidates(rmax);
   cand_excess_ = 0;
   ++rebuilds_;
@@ -69,7 +81,7 @@ double Simulation::max_radius() const {
 void Simulation::build_wall_candidates(double rmax) {
   const int n = int(p_.size());
   ++wall_searches_;
-  x_cref_ = p_.x;
+  copy_positions(p_.x, x_cref_, cfg_.threads);
   for (auto& m : meshes_) m.mark_reference();
   plane_ref_.resize(planes_.size());
   for (std::size_t k = 0; k < planes_.size(); ++k) plane_ref_[k] = planes_[k].point;
