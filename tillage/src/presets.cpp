@@ -195,15 +195,10 @@ SoilPreset hm_cohesive_loam(Scale s) {
   p.materials.push_back(Material{"soil", 2600, 5.0e6, 0.37, 0});
   p.materials.push_back(mat("steel", 7865, 7.9e10, 0.3));  // Table 2 steel: rho 7865, G 79 GPa, nu 0.3
   p.tool_material = 1;
-  auto hm = [](double e, double mu, double mur, double k) {
-    ContactModelSpec c;
-    c.normal = NormalModel::hertz;
-    c.tangential = TangentialModel::history;
+  auto hm = [](double e, double mu, double mur, double k) {  // law() with LIGGGHTS' sjkr and epsd2
+    ContactModelSpec c = law(NormalModel::hertz, e, mu, mur);
     c.cohesion = CohesionModel::sjkr;
     c.rolling = RollingModel::epsd2;
-    c.restitution = e;
-    c.friction = mu;
-    c.rolling_friction = mur;
     c.cohesion_energy_density = k;
     return c;
   };
