@@ -275,7 +275,7 @@ void Simulation::compute_forces(bool final_kick) {
   const int np = int(planes_.size()), nm = int(meshes_.size());
   const int nw = np + 2 * nm;
   const int nb = (n + kWallBlock - 1) / kWallBlock;
-  wall_part_.assign(std::size_t(nb) * nw, Vec3{});  // capacity kept: no allocation per step
+  wall_part_.resize(std::size_t(nb) * nw);  // every block's sums are stored by wall_rows
   if (int(pair_scratch_.size()) < cfg_.threads) pair_scratch_.resize(std::size_t(cfg_.threads));
   pair_contacts_ = 0;  // counted by the pair loops (integer sums: thread-count free)
   pair_claims_.reset((n + kPairRows - 1) / kPairRows, cfg_.threads);

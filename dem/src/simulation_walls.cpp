@@ -131,9 +131,8 @@ void Simulation::wall_rows(int& failed, std::string& failure) {
   const int n = int(p_.size());
   const int np = int(planes_.size()), nm = int(meshes_.size());
   const int nw = np + 2 * nm;
-  const int nb = (n + kWallBlock - 1) / kWallBlock;
   WallSlot fresh[kMaxWallSlots];
-  (void)nb;  // wall_claims_ holds the blocks (reset in compute_forces); no barrier at the end
+  // Blocks from wall_claims_ (reset in compute_forces); no barrier at the end.
   const int tid = omp_get_thread_num();
   for (int b; (b = wall_claims_.next(tid)) >= 0;) {
     // Block sums kept on the stack and stored once: neighbouring blocks'

@@ -111,7 +111,7 @@ struct DeckMesh {
   std::vector<DeckMeshGroup> groups;
   /// Neighbouring triangles with |n_a . n_b| >= this are coplanar (MeshWall;
   /// LIGGGHTS `curvature`, exported as acos in degrees when not the default).
-  /// Not a YAML key: set by code that builds a Deck (tillage rotary_deck).
+  /// Not a YAML key: set by code that builds a Deck.
   double curvature_cos = 1.0 - 1e-5;
   /// omega(t), rad/s.
   double omega_at(double t) const;
