@@ -20,6 +20,7 @@
 #include <random>
 #include <vector>
 
+#include "biotill/dem/neighbor_list.hpp"
 #include "biotill/dem/simulation.hpp"
 #include "biotill/dem/timestep.hpp"
 #include "seed000_soil.hpp"
@@ -106,6 +107,7 @@ const Simulation& settled_bed() {
     c.dt = rayleigh_time_step(kR, soil.density, soil.youngs_modulus, soil.poisson_ratio, 0.2);
     c.threads = 2;
     if (const long skin_um = env_long("BIOTILL_BENCH_SKIN_UM", 0); skin_um > 0) c.skin = 1e-6 * skin_um;
+    c.reorder_every = int(env_long("BIOTILL_BENCH_REORDER_EVERY", c.reorder_every));
     auto s = std::make_unique<Simulation>(table, c);
     const double a = 2 * kR * 0.998;
     s->add_box({-a / 2, -a / 2, -a / 2}, {kNx * a - a / 2, kNy * a - a / 2, 0.6}, 0);
@@ -162,6 +164,7 @@ void BM_DemBladeBed(benchmark::State& state) {
   state.counters["bytes_per_particle"] = double(sim.memory_bytes()) / n;
   state.counters["contacts_per_particle"] = double(sim.num_contacts()) / n;
   state.counters["rebuilds_per_step"] = double(sim.num_rebuilds() - rb0) / double(steps);
+  state.counters["extra_pairs_at_end"] = double(sim.num_extra_pairs());
   state.counters["wall_searches_per_step"] = double(sim.num_wall_searches() - ws0) / double(steps);
   state.counters["mesh_triangles"] = double(ntri);
   state.counters["blade_Fx_N"] = sim.mesh(0).force().x;
@@ -170,8 +173,19 @@ void BM_DemBladeBed(benchmark::State& state) {
   state.counters["skin_mm"] = 1e3 * sim.skin();
   state.counters["dt_us"] = 1e6 * sim.dt();
 }
+// The neighbour-list build alone (cell sort, pair search, transpose) on the
+// settled bed, at the engine's skin: the rebuild share of a blade step.
+void BM_DemNeighborBuild(benchmark::State& state) {
+  const int threads = int(state.range(0));
+  const Simulation& sim = settled_bed();
+  NeighborList nl;
+  for (auto _ : state) nl.build(sim.particles(), sim.skin(), threads);
+  state.SetItemsProcessed(state.iterations() * long(sim.particles().size()));
+  state.counters["entries_per_particle"] = double(nl.num_pairs()) / double(sim.particles().size());
+}
 }  // namespace
 
+BENCHMARK(BM_DemNeighborBuild)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DemBladeBed)
     ->Arg(1)
     ->Arg(2)

@@ -18,6 +18,7 @@ biotill_add_library(dem
     src/simulation_forces.cpp
     src/simulation_walls.cpp
     src/simulation_verlet.cpp
+    src/simulation_extra_pairs.cpp
     src/simulation_bonds.cpp
     src/simulation_mesh.cpp
     src/mesh_loads.cpp

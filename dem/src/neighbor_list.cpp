@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include <omp.h>
 
@@ -24,12 +25,12 @@ struct Grid {
   }
 };
 
-Grid make_grid(const Particles& p, double cell) {
+Grid make_grid(const std::vector<Vec3>& X, const Particles& p, double cell) {
   Grid g;
-  const std::size_t n = p.size();
+  const std::size_t n = X.size();
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 x = p.x[i];
+    const Vec3 x = X[i];
     if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z)))
       throw NumericalError("particle id " + std::to_string(p.id[i]) +
                            " has a non-finite position (time step too large?)");
@@ -61,6 +62,10 @@ std::uint32_t spread3(std::uint32_t v) {  // 10 bits -> every third bit
   return v;
 }
 
+std::uint64_t make_key(std::int64_t a, std::int64_t b) {
+  return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
+}
+
 }  // namespace
 
 std::vector<int> NeighborList::morton_order(const Particles& p, double cell) {
@@ -68,7 +73,7 @@ std::vector<int> NeighborList::morton_order(const Particles& p, double cell) {
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   if (n == 0) return order;
-  const Grid g = make_grid(p, cell);
+  const Grid g = make_grid(p.x, p, cell);
   std::vector<std::uint32_t> code(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 x = p.x[i];
@@ -87,12 +92,13 @@ void NeighborList::build(const Particles& p, double extra, int threads) {
   hist.assign(j.size(), ContactHistory{});
 }
 
-void NeighborList::build_lists(const Particles& p, double extra, int threads) {
-  const int n = int(p.size());
+void NeighborList::bin(const std::vector<Vec3>& X, const Particles& p, double extra, int threads) {
+  const int n = int(X.size());
   double rmax = 0;
   for (int i = 0; i < n; ++i) rmax = std::max(rmax, p.radius[i]);
   const double cell = std::max(2.0 * rmax + extra, 1e-12);
-  const Grid g = make_grid(p, cell);
+  const Grid g = make_grid(X, p, cell);
+  grid_ = {g.lo, g.inv_cell, g.nx, g.ny, g.nz, true};
   const int ncell = g.nx * g.ny * g.nz;
 
   // Counting sort of particles into cells (in index order: deterministic).
@@ -105,7 +111,7 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
   cell_list.resize(n);
   cell_start.assign(ncell + 1, 0);
 #pragma omp parallel for schedule(dynamic, 4096) num_threads(threads)
-  for (int i = 0; i < n; ++i) cell_of[i] = g.cell_of(p.x[i]);
+  for (int i = 0; i < n; ++i) cell_of[i] = g.cell_of(X[i]);
   for (int i = 0; i < n; ++i) ++cell_start[cell_of[i] + 1];
   for (int c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
   {
@@ -121,8 +127,37 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
 #pragma omp parallel for schedule(dynamic, 4096) num_threads(threads)
   for (int k = 0; k < n; ++k) {
     const int i = cell_list[k];
-    packed[k] = {p.x[i].x, p.x[i].y, p.x[i].z, p.radius[i]};
+    packed[k] = {X[i].x, X[i].y, X[i].z, p.radius[i]};
   }
+}
+
+void NeighborList::near_reference(Vec3 x, double r, double extra, std::vector<int>& out) const {
+  const GridInfo& g = grid_;
+  const int ix = std::clamp(int((x.x - g.lo.x) * g.inv_cell), 0, g.nx - 1);
+  const int iy = std::clamp(int((x.y - g.lo.y) * g.inv_cell), 0, g.ny - 1);
+  const int iz = std::clamp(int((x.z - g.lo.z) * g.inv_cell), 0, g.nz - 1);
+  const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, g.nx - 1);
+  const std::vector<int>& cs = scr_.cell_start;
+  for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.nz - 1); ++z)
+    for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.ny - 1); ++y) {
+      const int row = (z * g.ny + y) * g.nx;
+      for (int k = cs[std::size_t(row + x0)]; k < cs[std::size_t(row + x1 + 1)]; ++k) {
+        const Packed& q = scr_.packed[std::size_t(k)];
+        const double dx = x.x - q.x, dy = x.y - q.y, dz = x.z - q.z;
+        const double cut = r + q.r + extra;
+        if (dx * dx + dy * dy + dz * dz < cut * cut) out.push_back(scr_.cell_list[std::size_t(k)]);
+      }
+    }
+}
+
+void NeighborList::build_lists(const Particles& p, double extra, int threads) {
+  const int n = int(p.size());
+  bin(p.x, p, extra, threads);
+  const Grid g{grid_.lo, grid_.inv_cell, grid_.nx, grid_.ny, grid_.nz};
+  const std::vector<int>& cell_of = scr_.cell_of;
+  const std::vector<int>& cell_start = scr_.cell_start;
+  const std::vector<int>& cell_list = scr_.cell_list;
+  const std::vector<Packed>& packed = scr_.packed;
 
   // One pass over the 3 x 3 rows of 3 consecutive cells around each
   // particle, keeping j > i. Fixed blocks of particles (boundaries set by n
@@ -209,7 +244,9 @@ void NeighborList::transpose(int n, int threads) {
 }
 
 void NeighborList::rebuild_keep_history(const Particles& p, double extra, int threads,
-                                        const std::vector<int>* order) {
+                                        const std::vector<int>* order,
+                                        const std::vector<ExtraPair>* extra_pairs) {
+  const bool have_extra = extra_pairs && !extra_pairs->empty();
   // The previous lists become the scratch copies (kept as members so that
   // their memory is reused by the next rebuild instead of re-faulted).
   std::vector<int>& old_off = old_offset_;
@@ -231,7 +268,20 @@ void NeighborList::rebuild_keep_history(const Particles& p, double extra, int th
     offset.swap(old_off);
     j.swap(old_j);
     hist.swap(old_hist);
-    const auto saved = save_history(built_ids_.data());
+    auto saved = save_history(built_ids_.data());
+    if (have_extra) {
+      for (const ExtraPair& e : *extra_pairs) {
+        if (!any_history(e.h)) continue;
+        const std::int64_t a = built_ids_[std::size_t(e.a)], b = built_ids_[std::size_t(e.b)];
+        ContactHistory h = e.h;
+        if (a > b) {  // oriented with the smaller id as i
+          h.shear = -h.shear;
+          h.roll = -h.roll;
+        }
+        saved.push_back({make_key(a, b), h});
+      }
+      std::sort(saved.begin(), saved.end(), [](const Saved& x, const Saved& y) { return x.key < y.key; });
+    }
     build(p, extra, threads);
     restore_history(p, saved);
     return;
@@ -246,8 +296,17 @@ void NeighborList::rebuild_keep_history(const Particles& p, double extra, int th
     if (b >= n_old) return false;
     const auto first = old_j.begin() + old_off[a], last = old_j.begin() + old_off[a + 1];
     const auto it = std::lower_bound(first, last, b);
-    if (it == last || *it != b) return false;
-    h = old_hist[it - old_j.begin()];
+    if (it != last && *it == b) {
+      h = old_hist[it - old_j.begin()];
+    } else {
+      if (!have_extra) return false;
+      const auto e = std::lower_bound(extra_pairs->begin(), extra_pairs->end(), std::make_pair(a, b),
+                                      [](const ExtraPair& x, std::pair<int, int> key) {
+                                        return std::make_pair(x.a, x.b) < key;
+                                      });
+      if (e == extra_pairs->end() || e->a != a || e->b != b) return false;
+      h = e->h;
+    }
     if (flip) {
       h.shear = -h.shear;
       h.roll = -h.roll;
@@ -264,12 +323,6 @@ void NeighborList::rebuild_keep_history(const Particles& p, double extra, int th
     }
   }
 }
-
-namespace {
-std::uint64_t make_key(std::int64_t a, std::int64_t b) {
-  return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
-}
-}  // namespace
 
 std::vector<NeighborList::Saved> NeighborList::save_history(const Particles& p) const {
   return save_history(p.id.data());

@@ -121,7 +121,13 @@ void Simulation::step() {
   move_walls();
   // A pair can close by d_i + d_j, a particle-wall pair by d_i + d_wall
   // (simulation_verlet.cpp); walls alone refresh only the wall candidates.
-  if (2 * dmax > skin_ && (cfg_.classic_rebuild_test || !pair_list_complete(dmax))) {
+  bool rebuild_now = false;
+  if (2 * dmax > skin_)
+    rebuild_now = cfg_.classic_rebuild_test ||
+                  !(cfg_.extra_pairs ? refresh_extra_pairs() : pair_list_complete(dmax));
+  else
+    extra_.clear();  // no particle moved skin / 2: every pair in reach is listed
+  if (rebuild_now) {
     rebuild();
   } else if ((!meshes_.empty() || !planes_.empty()) && wall_candidates_stale(dmax)) {
     build_wall_candidates(max_radius());
@@ -168,6 +174,12 @@ double Simulation::potential_energy() const {
         e += hertz_energy(pc.Estar, p_.radius[i], delta);
     }
   }
+  for (const auto& x : extra_) {
+    const PairConst& pc = table_.pair(p_.type[x.a], p_.type[x.b]);
+    const double ra = p_.radius[x.a], rb = p_.radius[x.b];
+    const double delta = ra + rb - norm(p_.x[x.a] - p_.x[x.b]);
+    if (pc.normal == NormalModel::hertz && delta > 0) e += hertz_energy(pc.Estar, ra * rb / (ra + rb), delta);
+  }
   return e;
 }
 
@@ -178,6 +190,9 @@ std::size_t Simulation::num_contacts() const {
   else
     for (std::size_t k = 0; k < pair_force_.size(); ++k)
       if (norm2(pair_force_[nl_.t_pos[k]].f) != 0 || any_history(nl_.hist[k])) ++c;
+  if (pair_contacts_ < 0)
+    for (const auto& x : extra_)
+      if (any_history(x.h)) ++c;
   for (int s : slot_count_) c += std::size_t(s);
   return c;
 }
@@ -186,7 +201,9 @@ std::size_t Simulation::memory_bytes() const {
   return p_.size() * p_.bytes_per_particle() + nl_.bytes() + pair_force_.size() * sizeof(PairForce) +
          (x_ref_.size() + x_cref_.size()) * sizeof(Vec3) + slots_.size() * (sizeof(WallSlot) + sizeof(SlotForce)) +
          wall_torque_.size() * sizeof(Vec3) + slot_count_.size() * sizeof(int) +
-         index_of_id_.size() * sizeof(int) + cand_.size() * sizeof(std::int64_t) + bodies_.bytes();
+         index_of_id_.size() * sizeof(int) + cand_.size() * sizeof(std::int64_t) + bodies_.bytes() +
+         (extra_.capacity() + extra_next_.capacity()) * sizeof(NeighborList::ExtraPair) +
+         (extra_f_.size() + extra_t_.size()) * sizeof(Vec3) + extra_flag_.size() + fast_flag_.size();
 }
 
 }  // namespace biotill::dem

@@ -227,7 +227,8 @@ void Simulation::dispatch_pair_rows() {
 
 // Loop after the pair and wall loops (barrier before it), last in the region:
 // fixed-order per-particle reduction: gravity and own entries (pair_rows),
-// then transposed entries, then walls; optionally the closing half kick.
+// then transposed entries, bonds, extra pairs, then walls; optionally the
+// closing half kick.
 void Simulation::reduce_rows(bool final_kick) {
   const int n = int(p_.size());
   const double h = 0.5 * cfg_.dt;
@@ -253,6 +254,10 @@ void Simulation::reduce_rows(bool final_kick) {
           t += bo.ti;
         }
       }
+    if (extra_flag_[std::size_t(i)]) {  // extra pairs (simulation_extra_pairs.cpp)
+      f += extra_f_[std::size_t(i)];
+      t += extra_t_[std::size_t(i)];
+    }
     const int ns = slot_count_[i];
     for (int q = 0; q < ns; ++q) {
       f += slot_force_[std::size_t(i) * cfg_.wall_slots + q].f;
@@ -281,12 +286,22 @@ void Simulation::compute_forces(bool final_kick) {
   pair_claims_.reset((n + kPairRows - 1) / kPairRows, cfg_.threads);
   wall_claims_.reset(nb, cfg_.threads);
   reduce_claims_.reset((n + kReduceBlock - 1) / kReduceBlock, cfg_.threads);
+  if (extra_flag_.size() != std::size_t(n)) {
+    extra_flag_.assign(std::size_t(n), 0);
+    extra_f_.assign(std::size_t(n), Vec3{});
+    extra_t_.assign(std::size_t(n), Vec3{});
+    extra_touched_.clear();
+  }
   int failed = 0;
   std::string failure;
   // One parallel region per force pass (a barrier between the loops that
   // write the buffers and the reduction that reads them).
 #pragma omp parallel num_threads(cfg_.threads)
   {
+    // The extra pairs by one thread (in their order); the block claims of
+    // the loops below let the other threads take its share.
+#pragma omp single nowait
+    extra_pair_forces();
     dispatch_pair_rows();
     wall_rows(failed, failure);
 #pragma omp barrier

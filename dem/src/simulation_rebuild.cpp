@@ -58,7 +58,8 @@ void Simulation::rebuild() {
     for (int k = 0; k < n; ++k) index_of_id_[p_.id[k]] = k;
     bodies_.refresh_indices(index_of_id_);
   }
-  nl_.rebuild_keep_history(p_, skin_ + gap_, cfg_.threads, reorder ? &order : nullptr);
+  nl_.rebuild_keep_history(p_, skin_ + gap_, cfg_.threads, reorder ? &order : nullptr, &extra_);
+  extra_.clear();  // now in the list, histories carried
   pair_force_.resize(nl_.num_pairs());
   index_bonds();
   copy_positions(p_.x, x_ref_, cfg_.threads);
@@ -75,9 +76,7 @@ double Simulation::max_radius() const {
 
 // Wall candidates: planes and triangles within r + skin + gap of the centre,
 // per particle in the order planes, then mesh m, triangle t ascending
-// (binned = brute force). One search per particle: each thread fills its
-// own buffer for a contiguous particle range, and the buffers are joined in
-// range order, so the result does not depend on the thread count.
+// (binned = brute force). One search per particle, in fixed blocks (below).
 void Simulation::build_wall_candidates(double rmax) {
   const int n = int(p_.size());
   ++wall_searches_;
@@ -90,47 +89,51 @@ void Simulation::build_wall_candidates(double rmax) {
   if (meshes_.empty() && planes_.empty()) return;
   if (!meshes_.empty()) tri_bins_.build(meshes_, 2 * (rmax + skin_ + gap_));
   const int np = int(planes_.size());
+  // Fixed blocks of particles taken dynamically (the particles near a mesh,
+  // whose searches cost most, sit in a few blocks), each filling its own
+  // buffer; joined in block order, so the result does not depend on the
+  // thread count.
+  constexpr int kBlock = 1024;
+  const int nblocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<std::int64_t>>& buf = cand_scratch_;
-  if (int(buf.size()) < cfg_.threads) buf.resize(cfg_.threads);
-  int nblocks = 1;
+  if (int(buf.size()) < nblocks) buf.resize(std::size_t(nblocks));
 #pragma omp parallel num_threads(cfg_.threads)
   {
-    const int nb = omp_get_num_threads(), b = omp_get_thread_num();
-#pragma omp single
-    nblocks = nb;
-    const int lo = int(std::int64_t(n) * b / nb), hi = int(std::int64_t(n) * (b + 1) / nb);
-    // The thread's buffer moved into a local vector while it grows: the
-    // vector headers in buf share cache lines, and a push_back through them
-    // bounced the line between the cores.
-    std::vector<std::int64_t> out;
-    out.swap(buf[b]);
-    out.clear();
     std::vector<int> near;
-    for (int i = lo; i < hi; ++i) {
-      const std::size_t first = out.size();
-      const Vec3 xi = p_.x[i];
-      const double cut = p_.radius[i] + skin_ + gap_;
-      for (int k = 0; k < np; ++k) {
-        const double d = dot(xi - planes_[k].point, planes_[k].normal);
-        if (d < cut && d > -cut) out.push_back(k);
+#pragma omp for schedule(dynamic, 1)
+    for (int b = 0; b < nblocks; ++b) {
+      // The block's buffer moved into a local vector while it grows: the
+      // vector headers in buf share cache lines, and a push_back through
+      // them bounced the line between the cores.
+      std::vector<std::int64_t> out;
+      out.swap(buf[std::size_t(b)]);
+      out.clear();
+      const int lo = b * kBlock, hi = std::min(n, lo + kBlock);
+      for (int i = lo; i < hi; ++i) {
+        const std::size_t first = out.size();
+        const Vec3 xi = p_.x[i];
+        const double cut = p_.radius[i] + skin_ + gap_;
+        for (int k = 0; k < np; ++k) {
+          const double d = dot(xi - planes_[k].point, planes_[k].normal);
+          if (d < cut && d > -cut) out.push_back(k);
+        }
+        if (!meshes_.empty()) {
+          if (cfg_.brute_force_mesh_search)
+            brute_force_near(meshes_, xi, cut, near);
+          else
+            tri_bins_.query(xi, cut, near);
+          for (int g : near) out.push_back(mesh_key(tri_bins_.mesh_of(g), tri_bins_.local_of(g)));
+        }
+        cand_off_[i + 1] = int(out.size() - first);
       }
-      if (!meshes_.empty()) {
-        if (cfg_.brute_force_mesh_search)
-          brute_force_near(meshes_, xi, cut, near);
-        else
-          tri_bins_.query(xi, cut, near);
-        for (int g : near) out.push_back(mesh_key(tri_bins_.mesh_of(g), tri_bins_.local_of(g)));
-      }
-      cand_off_[i + 1] = int(out.size() - first);
+      out.swap(buf[std::size_t(b)]);
     }
-    out.swap(buf[b]);
   }
   for (int i = 0; i < n; ++i) cand_off_[i + 1] += cand_off_[i];
   cand_.resize(cand_off_[n]);
-  for (int b = 0; b < nblocks; ++b) {
-    const int lo = int(std::int64_t(n) * b / nblocks);
-    std::copy(buf[b].begin(), buf[b].end(), cand_.begin() + cand_off_[lo]);
-  }
+#pragma omp parallel for schedule(dynamic, 4) num_threads(cfg_.threads)
+  for (int b = 0; b < nblocks; ++b)
+    std::copy(buf[std::size_t(b)].begin(), buf[std::size_t(b)].end(), cand_.begin() + cand_off_[b * kBlock]);
 }
 
 }  // namespace biotill::dem

@@ -18,7 +18,7 @@ namespace biotill::dem {
 
 namespace {
 constexpr char kMagic[8] = {'B', 'T', 'D', 'E', 'M', 'C', 'K', '1'};
-constexpr std::uint32_t kVersion = 4, kByteOrder = 0x01020304;
+constexpr std::uint32_t kVersion = 5, kByteOrder = 0x01020304;
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
@@ -114,6 +114,15 @@ void Simulation::save_state(std::ostream& out) const {
   w.put_vec(x_cref_);
   w.put(cand_excess_);
   w.put(std::int64_t(wall_searches_));
+  // Extra pairs (version 5), field by field (no struct padding in the file).
+  {
+    std::vector<int> a, b;
+    std::vector<ContactHistory> hs;
+    for (const auto& x : extra_) a.push_back(x.a), b.push_back(x.b), hs.push_back(x.h);
+    w.put_vec(a);
+    w.put_vec(b);
+    w.put_vec(hs);
+  }
 
   const std::string& payload = w.bytes();
   detail::StateWriter h;
@@ -145,8 +154,9 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
   const auto version = hr.get<std::uint32_t>("version");
   const auto order = hr.get<std::uint32_t>("byte order");
   if (order != kByteOrder) bad("checkpoint was written on a machine with another byte order");
-  if (version != kVersion && version != 3)  // 3: no separate wall-candidate reference
-    bad("checkpoint format version " + std::to_string(version) + " is not supported (this build reads 3 and " +
+  // 3: no separate wall-candidate reference; 4: no extra pairs.
+  if (version < 3 || version > kVersion)
+    bad("checkpoint format version " + std::to_string(version) + " is not supported (this build reads 3 to " +
         std::to_string(kVersion) + ")");
   for (std::size_t s : {sizeof(Vec3), sizeof(ContactHistory), sizeof(WallSlot), sizeof(PairForce),
                         sizeof(SlotForce)})
@@ -258,6 +268,7 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
     r.mismatch("plane arrays of the wrong size");
   for (auto& m : s.meshes_) m.load_state(r);
   NeighborList& nl = s.nl_;
+  nl.forget_bins();  // binned again from the reference positions when needed
   nl.offset = r.get_vec<int>("neighbour offsets");
   nl.j = r.get_vec<int>("neighbours");
   nl.hist = r.get_vec<ContactHistory>("contact histories");
@@ -282,6 +293,22 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
     s.cand_excess_ = 0;
     s.wall_searches_ = s.rebuilds_;
   }
+  s.extra_.clear();
+  if (version >= 5) {
+    const auto a = r.get_vec<int>("extra pair firsts");
+    const auto b = r.get_vec<int>("extra pair seconds");
+    const auto hs = r.get_vec<ContactHistory>("extra pair histories");
+    if (b.size() != a.size() || hs.size() != a.size()) r.mismatch("extra pair arrays of different lengths");
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      if (a[k] < 0 || a[k] >= b[k] || std::size_t(b[k]) >= p.x.size()) r.mismatch("extra pair out of range");
+      if (k > 0 && std::make_pair(a[k - 1], b[k - 1]) >= std::make_pair(a[k], b[k]))
+        r.mismatch("extra pairs not sorted");
+      s.extra_.push_back({a[k], b[k], hs[k]});
+    }
+  }
+  // Per-particle sums of the extra pairs are recomputed by the next force pass.
+  s.extra_f_.clear(), s.extra_t_.clear(), s.extra_flag_.clear(), s.extra_touched_.clear();
+  s.fast_flag_.clear();
   if (!r.at_end()) r.mismatch("unexpected bytes after the last array");
 
   // Structural checks, so that a bad file cannot index out of bounds later.

@@ -30,14 +30,9 @@ double max_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b, int 
 }
 }  // namespace
 
-bool Simulation::pair_list_complete(double dmax) {
+void Simulation::collect_moved(double t, std::vector<int>& out) {
   const int n = int(p_.size());
-  if (int(nl_.offset.size()) != n + 1) return false;
-  // Margin: round-off in d_i must not hide a pair at exactly the skin.
-  const double t = skin_ - dmax - 1e-9 * skin_;
-  if (t <= 0) return false;
-  std::vector<int>& fast = verlet_fast_;
-  fast.clear();
+  out.clear();
   const double t2 = t * t;
   // Fixed blocks scanned in parallel, joined in block order (ascending i
   // whatever the thread count); this scan runs on most steps of a bed cut
@@ -56,7 +51,17 @@ bool Simulation::pair_list_complete(double dmax) {
       if (norm2(p_.x[i] - x_ref_[i]) > t2) r.push_back(i);
     r.swap(runs[std::size_t(b)]);
   }
-  for (int b = 0; b < nblocks; ++b) fast.insert(fast.end(), runs[std::size_t(b)].begin(), runs[std::size_t(b)].end());
+  for (int b = 0; b < nblocks; ++b) out.insert(out.end(), runs[std::size_t(b)].begin(), runs[std::size_t(b)].end());
+}
+
+bool Simulation::pair_list_complete(double dmax) {
+  const int n = int(p_.size());
+  if (int(nl_.offset.size()) != n + 1) return false;
+  // Margin: round-off in d_i must not hide a pair at exactly the skin.
+  const double t = skin_ - dmax - 1e-9 * skin_;
+  if (t <= 0) return false;
+  std::vector<int>& fast = verlet_fast_;
+  collect_moved(t, fast);
   // Beyond a few per cent of the bed the check would cost about a rebuild.
   if (fast.size() > std::size_t(n) / 16 + 64) return false;
 

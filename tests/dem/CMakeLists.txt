@@ -9,6 +9,7 @@ biotill_add_test(test_dem
     test_mesh_loads.cpp
     test_mesh_topology.cpp
     test_determinism.cpp
+    test_extra_pairs.cpp
     test_clump.cpp
     test_bond.cpp
     test_state.cpp

@@ -15,13 +15,14 @@ struct BedRun {
   long rebuilds = 0, wall_searches = 0;
 };
 
-BedRun run_bed_with(int threads, int reorder_every, bool classic_rebuild) {
+BedRun run_bed_with(int threads, int reorder_every, bool classic_rebuild, bool extra_pairs = false) {
   const ContactModelSpec s = cohesive_spec(true);
   SimulationConfig c;
   c.dt = 4e-6;
   c.threads = threads;
   c.reorder_every = reorder_every;
   c.classic_rebuild_test = classic_rebuild;
+  c.extra_pairs = extra_pairs;
   Simulation sim(table(s), c);
   sim.add_box({0, 0, 0}, {0.06, 0.06, 0.2}, 0);
   MeshWall f = floor_mesh(0.03, 3, 0, 0.002);
@@ -42,13 +43,15 @@ BedRun run_bed_with(int threads, int reorder_every, bool classic_rebuild) {
   return {out, sim.num_rebuilds(), sim.num_wall_searches()};
 }
 
-std::vector<double> run_bed(int threads) { return run_bed_with(threads, 2, false).state; }
+// With extra pairs (the default), as the engine runs.
+std::vector<double> run_bed(int threads) { return run_bed_with(threads, 2, false, true).state; }
 }  // namespace
 
 // Keeping the pair list while no unlisted pair is in reach (and searching
 // wall candidates on their own) changes only when lists are rebuilt: without
 // Morton reordering the trajectory is bitwise that of the classic
-// 2 d_max > skin rule, with fewer rebuilds.
+// 2 d_max > skin rule, with fewer rebuilds (extra pairs off: they change the
+// summation order; test_extra_pairs.cpp).
 TEST(DemDeterminism, ListKeptUntilAPairComesIntoReachSameTrajectory) {
   const BedRun classic = run_bed_with(1, 0, true);
   const BedRun kept = run_bed_with(1, 0, false);

@@ -12,7 +12,8 @@
 using namespace biotill::dem;
 
 namespace {
-// Small enough for ctest (~3 s CPU per run): 500 spheres r = 2 mm.
+// Small enough for ctest (~3 s CPU per run): 500 spheres r = 2 mm, 1 s
+// (the low-friction heap of some realizations still creeps at 0.8 s).
 HeapCase small_case(double mu, double mur) {
   HeapCase c;
   c.n = 500;
@@ -20,7 +21,7 @@ HeapCase small_case(double mu, double mur) {
   c.solid_fraction = 0.3;
   c.settle_time = 0.2;
   c.lift_speed = 0.2;
-  c.duration = 0.8;
+  c.duration = 1.0;
   c.dt_fraction = 0.3;
   c.friction = mu;
   c.rolling_friction = mur;

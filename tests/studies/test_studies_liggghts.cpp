@@ -211,7 +211,10 @@ TEST(StudiesLiggghts, RotaryJobOnLiggghtsGivesTheBundledTorque) {
   RecordProperty("torque_liggghts", std::to_string(rl.at("torque_Nm")));
   EXPECT_GT(rb.at("torque_Nm"), 2.0);  // the blade works the soil
   EXPECT_NEAR(rl.at("torque_Nm"), rb.at("torque_Nm"), 0.1 * rb.at("torque_Nm"));
-  EXPECT_NEAR(rl.at("peak_torque_Nm"), rb.at("peak_torque_Nm"), 0.15 * rb.at("peak_torque_Nm"));
+  // The peak is one sample of a chaotic series (~ mean + 3.5 sd here): 67.6
+  // vs 70.8 N m (4.7 %) and 81.0 vs 66.5 N m (18 %) for two realizations of
+  // the bundled run (2026-12-17: another summation order; docs/liggghts.md).
+  EXPECT_NEAR(rl.at("peak_torque_Nm"), rb.at("peak_torque_Nm"), 0.25 * rb.at("peak_torque_Nm"));
   EXPECT_NEAR(rl.at("power_kW"), rl.at("torque_Nm") * 240 * 2 * M_PI / 60 * 1e-3, 1e-9);
   EXPECT_EQ(rl.at("particles"), rb.at("particles"));
   for (const char* k : {"draft_N", "vertical_N"}) {

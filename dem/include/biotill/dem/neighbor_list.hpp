@@ -32,8 +32,29 @@ class NeighborList {
   /// particle now at k (nullptr: unchanged; appended particles have none).
   /// Same result as save_history + permute + build + restore_history, but a
   /// short sorted-list search per entry instead of a global sort by ids.
+  /// A pair the list does not hold (a < b, indices at the last build), with
+  /// its history oriented for a; see Simulation's extra pairs.
+  struct ExtraPair {
+    int a = 0, b = 0;
+    ContactHistory h;
+  };
+  /// `extra` (sorted by (a, b), optional): histories of pairs outside the old
+  /// list, carried over like the list's own.
   void rebuild_keep_history(const Particles& p, double extra, int threads,
-                            const std::vector<int>* order = nullptr);
+                            const std::vector<int>* order = nullptr,
+                            const std::vector<ExtraPair>* extra_pairs = nullptr);
+
+  /// Appends to `out` every particle j whose position at the last build (the
+  /// grid binned then) lies within r + r_j + extra of x; extra + r must not
+  /// exceed r_max + the build's extra (one cell). Needs bin() or a build.
+  void near_reference(Vec3 x, double r, double extra, std::vector<int>& out) const;
+  /// Bins positions x (radii of p) into the cell grid of a build with this
+  /// extra (done by every build; call it after a checkpoint is loaded, with
+  /// the build's positions, to query near_reference).
+  void bin(const std::vector<Vec3>& x, const Particles& p, double extra, int threads);
+  bool binned() const { return grid_.ok; }
+  /// Drops the grid (the lists were replaced, e.g. from a checkpoint).
+  void forget_bins() { grid_.ok = false; }
 
   std::size_t num_pairs() const { return j.size(); }
   std::size_t bytes() const;
@@ -57,6 +78,12 @@ class NeighborList {
   void transpose(int n, int threads);                              // t_offset, t_pos from offset, j
   std::vector<Saved> save_history(const std::int64_t* id) const;
   std::vector<std::int64_t> built_ids_;  ///< p.id at the last build (guards rebuild_same_order)
+  struct GridInfo {  // the cell grid of the last bin()
+    Vec3 lo;
+    double inv_cell = 1;
+    int nx = 1, ny = 1, nz = 1;
+    bool ok = false;
+  } grid_;
   std::vector<int> old_offset_, old_j_;  ///< rebuild_same_order scratch (capacity reused)
   std::vector<ContactHistory> old_hist_;
   struct Packed {  // position and radius, in cell order

@@ -33,6 +33,12 @@ struct SimulationConfig {
   /// Test only: rebuild the pair list whenever 2 d_max > skin instead of
   /// first checking whether a pair really came into reach (simulation_verlet.cpp).
   bool classic_rebuild_test = false;
+  /// Between rebuilds, find the pairs in reach that the list misses (only
+  /// particles moved more than half the skin can form one) and compute them
+  /// apart, rebuilding only when those particles exceed n/16
+  /// (simulation_extra_pairs.cpp). false: rebuild at the first missing pair
+  /// (the trajectory of the classic rule, bitwise, without reordering).
+  bool extra_pairs = true;
   /// Simultaneous wall contacts a particle may have (1..kMaxWallSlots). A
   /// particle on a mesh edge sampled finer than its size touches one vertex or
   /// edge per segment (blade meshes: up to ~12); memory grows ~150 B per slot.
@@ -137,6 +143,8 @@ class Simulation {
   /// Number of touching particle-particle and particle-wall contacts.
   std::size_t num_contacts() const;
   long num_rebuilds() const { return rebuilds_; }
+  /// Pairs in reach outside the neighbour list, computed apart (SimulationConfig::extra_pairs).
+  std::size_t num_extra_pairs() const { return extra_.size(); }
   /// Wall-candidate searches (at every rebuild, and alone when only walls moved).
   long num_wall_searches() const { return wall_searches_; }
   /// Memory of particle, neighbour, history and force buffers, bytes.
@@ -161,6 +169,9 @@ class Simulation {
   void rebuild();                            // simulation_rebuild.cpp
   void build_wall_candidates(double rmax);  // simulation_rebuild.cpp
   bool pair_list_complete(double dmax);      // simulation_verlet.cpp
+  void collect_moved(double t, std::vector<int>& out);  // simulation_verlet.cpp: |x - x_ref| > t, ascending
+  bool refresh_extra_pairs();                // simulation_extra_pairs.cpp
+  void extra_pair_forces();                  // simulation_extra_pairs.cpp
   double max_radius() const;                 // simulation_rebuild.cpp
   bool wall_candidates_stale(double dmax) const;  // simulation_verlet.cpp
   // Force pass (simulation_forces.cpp, simulation_walls.cpp): one parallel
@@ -216,6 +227,14 @@ class Simulation {
   std::vector<std::vector<int>> verlet_runs_;                 // pair_list_complete: per-block fast particles
   bool verlet_stop_ = false;                                  // pair_list_complete: a missing pair was found
   std::vector<std::pair<std::int64_t, int>> verlet_keyed_;  // pair_list_complete scratch
+  // Extra pairs: in reach, not in the list (simulation_extra_pairs.cpp).
+  std::vector<NeighborList::ExtraPair> extra_, extra_next_;  // sorted by (a, b), a < b
+  std::vector<Vec3> extra_f_, extra_t_;  // per particle: force / torque sums of its extra pairs
+  std::vector<char> extra_flag_;         // per particle: extra_f_ / extra_t_ hold a sum
+  std::vector<int> extra_touched_;       // particles with extra_flag_ set
+  std::vector<char> fast_flag_;          // refresh_extra_pairs scratch (all 0 between calls)
+  std::vector<int> fast_cell_start_, fast_cell_list_, fast_cell_of_;  // refresh_extra_pairs: fast-particle grid
+  std::vector<std::vector<std::pair<int, int>>> extra_runs_;  // refresh_extra_pairs: per-chunk pairs
   std::vector<int> index_of_id_;
   // Wall contacts: cfg_.wall_slots per particle, with per-slot results.
   std::vector<WallSlot> slots_;
