@@ -268,20 +268,7 @@ void NeighborList::rebuild_keep_history(const Particles& p, double extra, int th
     offset.swap(old_off);
     j.swap(old_j);
     hist.swap(old_hist);
-    auto saved = save_history(built_ids_.data());
-    if (have_extra) {
-      for (const ExtraPair& e : *extra_pairs) {
-        if (!any_history(e.h)) continue;
-        const std::int64_t a = built_ids_[std::size_t(e.a)], b = built_ids_[std::size_t(e.b)];
-        ContactHistory h = e.h;
-        if (a > b) {  // oriented with the smaller id as i
-          h.shear = -h.shear;
-          h.roll = -h.roll;
-        }
-        saved.push_back({make_key(a, b), h});
-      }
-      std::sort(saved.begin(), saved.end(), [](const Saved& x, const Saved& y) { return x.key < y.key; });
-    }
+    const auto saved = save_history(built_ids_.data(), extra_pairs);
     build(p, extra, threads);
     restore_history(p, saved);
     return;
@@ -328,21 +315,22 @@ std::vector<NeighborList::Saved> NeighborList::save_history(const Particles& p) 
   return save_history(p.id.data());
 }
 
-std::vector<NeighborList::Saved> NeighborList::save_history(const std::int64_t* id) const {
+std::vector<NeighborList::Saved> NeighborList::save_history(const std::int64_t* id,
+                                                            const std::vector<ExtraPair>* extra_pairs) const {
   std::vector<Saved> out;
-  const int n = int(offset.size()) - 1;
-  for (int i = 0; i < n; ++i) {
-    for (int k = offset[i]; k < offset[i + 1]; ++k) {
-      if (!any_history(hist[k])) continue;
-      const std::int64_t a = id[i], b = id[j[k]];
-      ContactHistory h = hist[k];
-      if (a > b) {  // store oriented with the smaller id as i
-        h.shear = -h.shear;
-        h.roll = -h.roll;
-      }
-      out.push_back({make_key(a, b), h});
+  auto keep = [&](std::int64_t a, std::int64_t b, ContactHistory h) {
+    if (!any_history(h)) return;
+    if (a > b) {  // store oriented with the smaller id as i
+      h.shear = -h.shear;
+      h.roll = -h.roll;
     }
-  }
+    out.push_back({make_key(a, b), h});
+  };
+  const int n = int(offset.size()) - 1;
+  for (int i = 0; i < n; ++i)
+    for (int k = offset[i]; k < offset[i + 1]; ++k) keep(id[i], id[j[k]], hist[k]);
+  if (extra_pairs)  // pairs outside the list, indices as the list's
+    for (const ExtraPair& e : *extra_pairs) keep(id[e.a], id[e.b], e.h);
   std::sort(out.begin(), out.end(), [](const Saved& x, const Saved& y) { return x.key < y.key; });
   return out;
 }

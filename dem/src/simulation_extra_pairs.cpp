@@ -76,13 +76,12 @@ bool Simulation::refresh_extra_pairs() {
   for (int q = 0; q < nf; ++q) {
     int ix, iy, iz;
     fco[std::size_t(q)] = cell_of(p_.x[fast[std::size_t(q)]], ix, iy, iz);
-    ++fcs[std::size_t(fco[std::size_t(q)]) + 1];
+    ++fcs[std::size_t(fco[std::size_t(q)])];
   }
   for (std::size_t c = 1; c < fcs.size(); ++c) fcs[c] += fcs[c - 1];
-  {
-    std::vector<int> fill(fcs.begin(), fcs.end() - 1);
-    for (int q = 0; q < nf; ++q) fcl[std::size_t(fill[std::size_t(fco[std::size_t(q)])]++)] = fast[std::size_t(q)];
-  }
+  // fcs[c] now ends cell c; placing from the back moves it down to the
+  // cell's start (ascending index within a cell), no fill copy needed.
+  for (int q = nf - 1; q >= 0; --q) fcl[std::size_t(--fcs[std::size_t(fco[std::size_t(q)])])] = fast[std::size_t(q)];
 
   auto listed = [&](int a, int b) {  // a < b
     const auto first = nl_.j.begin() + nl_.offset[a], last = nl_.j.begin() + nl_.offset[a + 1];
@@ -133,7 +132,8 @@ bool Simulation::refresh_extra_pairs() {
     out.swap(extra_runs_[std::size_t(c)]);
   }
   for (int i : fast) fast_flag_[std::size_t(i)] = 0;
-  std::vector<std::pair<int, int>> pairs;
+  std::vector<std::pair<int, int>>& pairs = extra_found_;
+  pairs.clear();
   for (int c = 0; c < nchunks; ++c)
     pairs.insert(pairs.end(), extra_runs_[std::size_t(c)].begin(), extra_runs_[std::size_t(c)].end());
   std::sort(pairs.begin(), pairs.end());

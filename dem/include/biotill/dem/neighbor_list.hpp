@@ -76,7 +76,8 @@ class NeighborList {
  private:
   void build_lists(const Particles& p, double extra, int threads);  // all but hist
   void transpose(int n, int threads);                              // t_offset, t_pos from offset, j
-  std::vector<Saved> save_history(const std::int64_t* id) const;
+  std::vector<Saved> save_history(const std::int64_t* id,
+                                  const std::vector<ExtraPair>* extra_pairs = nullptr) const;
   std::vector<std::int64_t> built_ids_;  ///< p.id at the last build (guards rebuild_same_order)
   struct GridInfo {  // the cell grid of the last bin()
     Vec3 lo;

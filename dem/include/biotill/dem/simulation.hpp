@@ -235,6 +235,7 @@ class Simulation {
   std::vector<char> fast_flag_;          // refresh_extra_pairs scratch (all 0 between calls)
   std::vector<int> fast_cell_start_, fast_cell_list_, fast_cell_of_;  // refresh_extra_pairs: fast-particle grid
   std::vector<std::vector<std::pair<int, int>>> extra_runs_;  // refresh_extra_pairs: per-chunk pairs
+  std::vector<std::pair<int, int>> extra_found_;             // refresh_extra_pairs: joined, sorted
   std::vector<int> index_of_id_;
   // Wall contacts: cfg_.wall_slots per particle, with per-slot results.
   std::vector<WallSlot> slots_;
