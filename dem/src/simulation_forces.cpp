@@ -14,6 +14,27 @@
 
 namespace biotill::dem {
 
+namespace {
+// Entries looked ahead by the pair loops' prefetch: far enough to cover a
+// load from L3, near enough to stay within the row block.
+constexpr int kPairPrefetch = 8;
+
+// The j-side data of entry k and its pair-buffer slot, prefetched: j is
+// scattered over the Morton order and its lines are mostly outside L2 (the
+// stalls perf annotate showed in the reach test; 12 % of a blade step).
+template <class PF>
+inline void prefetch_entry(int k, const int* J, const int* TP, const Vec3* X, const Vec3* V, const Vec3* W,
+                           const double* Rad, const double* Mass, PF* P) {
+  const int j = J[k];
+  __builtin_prefetch(&X[j]);
+  __builtin_prefetch(&V[j]);
+  __builtin_prefetch(&W[j]);
+  __builtin_prefetch(&Rad[j]);
+  __builtin_prefetch(&Mass[j]);
+  __builtin_prefetch(&P[TP[k]], 1);  // written in the flush
+}
+}  // namespace
+
 // Worksharing loop (inside the force pass's parallel region, no barrier at
 // the end): gravity and i's own entries per particle i, j-side results of
 // each entry into the pair buffer.
@@ -40,7 +61,7 @@ void Simulation::pair_rows() {
   // Blocks of rows claimed as in pair_rows_batched (no barrier at the end).
   const int tid = omp_get_thread_num();
   for (int b; (b = pair_claims_.next(tid)) >= 0;)
-  for (int i = b * kPairRows; i < std::min(n, (b + 1) * kPairRows); ++i) {
+  for (int i = b * kPairRows, kend = off[std::min(n, (b + 1) * kPairRows)]; i < std::min(n, (b + 1) * kPairRows); ++i) {
     const Vec3 xi = X[i], vi = Vv[i], wi = W[i];
     const double ri = Rad[i], mi = Mass[i];
     const int ti = Type[i];
@@ -50,6 +71,7 @@ void Simulation::pair_rows() {
     // Clump members: gravity acts on the body (at its centre of mass).
     Vec3 fi = Body[i] < 0 ? mi * g : Vec3{}, tqi{};
     for (int k = off[i]; k < off[i + 1]; ++k) {
+      if (k + kPairPrefetch < kend) prefetch_entry(k + kPairPrefetch, J, TP, X, Vv, W, Rad, Mass, PF);
       const int j = J[k];
       const Vec3 d = xi - X[j];
       const double rj = Rad[j];
@@ -152,6 +174,7 @@ void Simulation::pair_rows_batched() {
   const int tid = omp_get_thread_num();
   for (int b; (b = pair_claims_.next(tid)) >= 0;) {
     const int i0 = b * kRows, i1 = std::min(n, i0 + kRows);
+    const int kend = off[i1];
     for (int i = i0; i < i1; ++i) {
       const Vec3 xi = X[i], vi = V[i], wi = W[i];
       const double ri = Rad[i], mi = Mass[i];
@@ -159,6 +182,7 @@ void Simulation::pair_rows_batched() {
       acc_f[i - i0] = Body[i] < 0 ? mi * g : Vec3{};
       acc_t[i - i0] = Vec3{};
       for (int k = off[i]; k < off[i + 1]; ++k) {
+        if (k + kPairPrefetch < kend) prefetch_entry(k + kPairPrefetch, J, TP, X, V, W, Rad, Mass, PF);
         const int j = J[k];
         const double rj = Rad[j];
         const double reach = ri + rj + gap;
