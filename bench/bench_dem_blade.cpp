@@ -108,6 +108,8 @@ const Simulation& settled_bed() {
     c.threads = 2;
     if (const long skin_um = env_long("BIOTILL_BENCH_SKIN_UM", 0); skin_um > 0) c.skin = 1e-6 * skin_um;
     c.reorder_every = int(env_long("BIOTILL_BENCH_REORDER_EVERY", c.reorder_every));
+    // Extra-pair candidate margin in thousandths of a skin (0: search every step).
+    c.extra_pair_margin = 1e-3 * double(env_long("BIOTILL_BENCH_EXTRA_MARGIN_MILLI", long(1000 * c.extra_pair_margin)));
     auto s = std::make_unique<Simulation>(table, c);
     const double a = 2 * kR * 0.998;
     s->add_box({-a / 2, -a / 2, -a / 2}, {kNx * a - a / 2, kNy * a - a / 2, 0.6}, 0);
@@ -158,6 +160,7 @@ void BM_DemBladeBed(benchmark::State& state) {
   sim.add_mesh(std::move(blade));
   sim.run(env_long("BIOTILL_BENCH_ENTRY_STEPS", 150));
   const long rb0 = sim.num_rebuilds(), ws0 = sim.num_wall_searches(), st0 = sim.steps_done();
+  const long xs0 = sim.num_extra_searches();
   for (auto _ : state) sim.step();
   const long steps = sim.steps_done() - st0;
   state.SetItemsProcessed(state.iterations() * n);  // items/s = particle-steps/s
@@ -165,6 +168,7 @@ void BM_DemBladeBed(benchmark::State& state) {
   state.counters["contacts_per_particle"] = double(sim.num_contacts()) / n;
   state.counters["rebuilds_per_step"] = double(sim.num_rebuilds() - rb0) / double(steps);
   state.counters["extra_pairs_at_end"] = double(sim.num_extra_pairs());
+  state.counters["extra_searches_per_step"] = double(sim.num_extra_searches() - xs0) / double(steps);
   state.counters["wall_searches_per_step"] = double(sim.num_wall_searches() - ws0) / double(steps);
   state.counters["mesh_triangles"] = double(ntri);
   state.counters["blade_Fx_N"] = sim.mesh(0).force().x;

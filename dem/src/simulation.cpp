@@ -18,6 +18,9 @@ Simulation::Simulation(ContactTable table, SimulationConfig cfg)
   if (cfg_.wall_slots < 1 || cfg_.wall_slots > kMaxWallSlots)
     throw InputError("wall_slots = " + std::to_string(cfg_.wall_slots) + " must be in 1.." +
                      std::to_string(kMaxWallSlots));
+  if (!(cfg_.extra_pair_margin >= 0 && cfg_.extra_pair_margin <= 2))
+    throw InputError("extra_pair_margin = " + std::to_string(cfg_.extra_pair_margin) +
+                     " must be in 0..2 skins");
   skin_ = cfg_.skin;
 }
 
@@ -125,8 +128,10 @@ void Simulation::step() {
   if (2 * dmax > skin_)
     rebuild_now = cfg_.classic_rebuild_test ||
                   !(cfg_.extra_pairs ? refresh_extra_pairs() : pair_list_complete(dmax));
-  else
+  else {
     extra_.clear();  // no particle moved skin / 2: every pair in reach is listed
+    forget_tracking();
+  }
   if (rebuild_now) {
     rebuild();
   } else if ((!meshes_.empty() || !planes_.empty()) && wall_candidates_stale(dmax)) {
@@ -203,7 +208,8 @@ std::size_t Simulation::memory_bytes() const {
          wall_torque_.size() * sizeof(Vec3) + slot_count_.size() * sizeof(int) +
          index_of_id_.size() * sizeof(int) + cand_.size() * sizeof(std::int64_t) + bodies_.bytes() +
          (extra_.capacity() + extra_next_.capacity()) * sizeof(NeighborList::ExtraPair) +
-         (extra_f_.size() + extra_t_.size()) * sizeof(Vec3) + extra_flag_.size() + fast_flag_.size();
+         (extra_f_.size() + extra_t_.size()) * sizeof(Vec3) + extra_flag_.size() + fast_flag_.size() +
+         tracked_.capacity() * sizeof(int) + track_flag_.size() + track_ref_.size() * sizeof(Vec3);
 }
 
 }  // namespace biotill::dem

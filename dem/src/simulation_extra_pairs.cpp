@@ -12,6 +12,18 @@
 // skin / 2 of its binned position). The list is rebuilt when the fast set
 // exceeds n / 16, where the check would cost about a rebuild.
 //
+// Candidates with a margin m (SimulationConfig::extra_pair_margin, default
+// one skin): the search keeps every unlisted pair within reach + m (slow
+// partners: within reach + skin / 2 + m / 4 of their binned positions), and
+// a fast particle ("tracked" from its first search until the next build) is
+// searched again only once it moved m / 4 since its last search. A pair
+// missing from the candidates cannot come into reach: if both are tracked,
+// the later search saw them more than reach + m apart and since then they
+// closed by at most m / 4 + m / 2; if one is slow, the other closed by at most
+// m / 4 on a partner still within skin / 2 of its binned position; two slow
+// particles never make an unlisted pair in reach. Candidates out of reach
+// give no force, so the forces are bitwise those of searching every step.
+//
 // Results are thread-count independent: the pairs are sorted, computed in
 // that order by one thread, and summed per particle in that order; the
 // reduction adds each particle's sum after its list entries.
@@ -22,6 +34,60 @@
 #include "biotill/dem/simulation.hpp"
 
 namespace biotill::dem {
+
+// A set of fast particles in a cell grid over their bounding box (cells of
+// at least the given reach, padded against round-off; larger if the box
+// would need more than 8 cells per particle), counting-sorted in index order.
+struct Simulation::FastGrid {
+  Vec3 lo;
+  double h = 0;
+  int gx = 1, gy = 1, gz = 1;
+  int cell_of(Vec3 x, int& ix, int& iy, int& iz) const {
+    ix = std::min(int((x.x - lo.x) / h), gx - 1);
+    iy = std::min(int((x.y - lo.y) / h), gy - 1);
+    iz = std::min(int((x.z - lo.z) / h), gz - 1);
+    return (iz * gy + iy) * gx + ix;
+  }
+};
+
+Simulation::FastGrid Simulation::bin_fast(const std::vector<int>& set, double reach) {
+  FastGrid g;
+  const int nf = int(set.size());
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (int i : set) {
+    const Vec3 x = p_.x[i];
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+  }
+  g.lo = lo;
+  g.h = reach * (1 + 1e-9);
+  for (;;) {
+    g.gx = int((hi.x - lo.x) / g.h) + 1, g.gy = int((hi.y - lo.y) / g.h) + 1, g.gz = int((hi.z - lo.z) / g.h) + 1;
+    if (double(g.gx) * g.gy * g.gz <= 8.0 * nf + 64) break;
+    g.h *= 1.26;
+  }
+  std::vector<int>& fcs = fast_cell_start_;
+  std::vector<int>& fcl = fast_cell_list_;
+  std::vector<int>& fco = fast_cell_of_;
+  fcs.assign(std::size_t(g.gx) * g.gy * g.gz + 1, 0);
+  fco.resize(std::size_t(nf));
+  fcl.resize(std::size_t(nf));
+  for (int q = 0; q < nf; ++q) {
+    int ix, iy, iz;
+    fco[std::size_t(q)] = g.cell_of(p_.x[set[std::size_t(q)]], ix, iy, iz);
+    ++fcs[std::size_t(fco[std::size_t(q)])];
+  }
+  for (std::size_t c = 1; c < fcs.size(); ++c) fcs[c] += fcs[c - 1];
+  // fcs[c] now ends cell c; placing from the back moves it down to the
+  // cell's start (ascending index within a cell), no fill copy needed.
+  for (int q = nf - 1; q >= 0; --q) fcl[std::size_t(--fcs[std::size_t(fco[std::size_t(q)])])] = set[std::size_t(q)];
+  return g;
+}
+
+void Simulation::forget_tracking() {
+  for (int i : tracked_) track_flag_[std::size_t(i)] = 0;
+  tracked_.clear();
+}
 
 bool Simulation::refresh_extra_pairs() {
   const int n = int(p_.size());
@@ -34,54 +100,30 @@ bool Simulation::refresh_extra_pairs() {
   if (fast.size() > std::size_t(n) / 16) return false;
   if (fast.empty()) {
     extra_.clear();
+    forget_tracking();
     return true;
   }
   // The grid of the last build, binned again from the reference positions
   // after a checkpoint was loaded (the same positions: the same grid).
   if (!nl_.binned()) nl_.bin(x_ref_, p_, skin_ + gap_, cfg_.threads);
+  // A bond is indexed by its list entry: with bonds, a missing pair rebuilds
+  // (search_extra_pairs), so candidates out of reach must not count as one.
+  if (cfg_.extra_pair_margin > 0 && bonds_.empty()) return track_extra_pairs(fast);
+  return search_extra_pairs(fast);
+}
+
+bool Simulation::search_extra_pairs(const std::vector<int>& fast) {
+  const int n = int(p_.size());
+  const double tau = 0.5 * skin_ * (1 - 1e-9);
   if (int(fast_flag_.size()) != n) fast_flag_.assign(std::size_t(n), 0);
   for (int i : fast) fast_flag_[std::size_t(i)] = 1;
-
-  // The fast particles in a cell grid over their bounding box, cells of at
-  // least 2 r_max + gap (padded against round-off; larger if the box would
-  // need more than 8 cells per fast particle), counting-sorted in index order.
   const int nf = int(fast.size());
+  extra_searches_ += nf;
   double rmax = 0;
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (int i : fast) {
-    const Vec3 x = p_.x[i];
-    rmax = std::max(rmax, p_.radius[i]);
-    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
-    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
-  }
-  double h = (2 * rmax + gap_) * (1 + 1e-9);
-  int gx = 1, gy = 1, gz = 1;
-  for (;;) {
-    gx = int((hi.x - lo.x) / h) + 1, gy = int((hi.y - lo.y) / h) + 1, gz = int((hi.z - lo.z) / h) + 1;
-    if (double(gx) * gy * gz <= 8.0 * nf + 64) break;
-    h *= 1.26;
-  }
-  auto cell_of = [&](Vec3 x, int& ix, int& iy, int& iz) {
-    ix = std::min(int((x.x - lo.x) / h), gx - 1);
-    iy = std::min(int((x.y - lo.y) / h), gy - 1);
-    iz = std::min(int((x.z - lo.z) / h), gz - 1);
-    return (iz * gy + iy) * gx + ix;
-  };
-  std::vector<int>& fcs = fast_cell_start_;
-  std::vector<int>& fcl = fast_cell_list_;
-  std::vector<int>& fco = fast_cell_of_;
-  fcs.assign(std::size_t(gx) * gy * gz + 1, 0);
-  fco.resize(std::size_t(nf));
-  fcl.resize(std::size_t(nf));
-  for (int q = 0; q < nf; ++q) {
-    int ix, iy, iz;
-    fco[std::size_t(q)] = cell_of(p_.x[fast[std::size_t(q)]], ix, iy, iz);
-    ++fcs[std::size_t(fco[std::size_t(q)])];
-  }
-  for (std::size_t c = 1; c < fcs.size(); ++c) fcs[c] += fcs[c - 1];
-  // fcs[c] now ends cell c; placing from the back moves it down to the
-  // cell's start (ascending index within a cell), no fill copy needed.
-  for (int q = nf - 1; q >= 0; --q) fcl[std::size_t(--fcs[std::size_t(fco[std::size_t(q)])])] = fast[std::size_t(q)];
+  for (int i : fast) rmax = std::max(rmax, p_.radius[i]);
+  const FastGrid g = bin_fast(fast, 2 * rmax + gap_);
+  const std::vector<int>& fcs = fast_cell_start_;
+  const std::vector<int>& fcl = fast_cell_list_;
 
   auto listed = [&](int a, int b) {  // a < b
     const auto first = nl_.j.begin() + nl_.offset[a], last = nl_.j.begin() + nl_.offset[a + 1];
@@ -118,11 +160,11 @@ bool Simulation::refresh_extra_pairs() {
       }
       // Fast-fast: each pair once, from its smaller index.
       int ix, iy, iz;
-      cell_of(xi, ix, iy, iz);
-      const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, gx - 1);
-      for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, gz - 1); ++z)
-        for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, gy - 1); ++y) {
-          const int row = (z * gy + y) * gx;
+      g.cell_of(xi, ix, iy, iz);
+      const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, g.gx - 1);
+      for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.gz - 1); ++z)
+        for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.gy - 1); ++y) {
+          const int row = (z * g.gy + y) * g.gx;
           for (int k = fcs[std::size_t(row + x0)]; k < fcs[std::size_t(row + x1 + 1)]; ++k) {
             const int j = fcl[std::size_t(k)];
             if (j > i && in_reach(i, j) && !listed(i, j)) out.push_back({i, j});
@@ -137,7 +179,6 @@ bool Simulation::refresh_extra_pairs() {
   for (int c = 0; c < nchunks; ++c)
     pairs.insert(pairs.end(), extra_runs_[std::size_t(c)].begin(), extra_runs_[std::size_t(c)].end());
   std::sort(pairs.begin(), pairs.end());
-  // A bond is indexed by its list entry: with bonds, a missing pair rebuilds.
   if (!bonds_.empty() && !pairs.empty()) return false;
   // Histories carried from the last step's extra pairs (both sorted).
   extra_next_.clear();
@@ -148,6 +189,112 @@ bool Simulation::refresh_extra_pairs() {
     if (e < extra_.size() && extra_[e].a == a && extra_[e].b == b) x.h = extra_[e].h;
     extra_next_.push_back(x);
   }
+  extra_.swap(extra_next_);
+  return true;
+}
+
+bool Simulation::track_extra_pairs(const std::vector<int>& fast) {
+  const int n = int(p_.size());
+  const double tau = 0.5 * skin_ * (1 - 1e-9);
+  const double m = cfg_.extra_pair_margin * skin_;
+  if (int(track_flag_.size()) != n) {
+    track_flag_.assign(std::size_t(n), 0);
+    track_ref_.resize(std::size_t(n));
+    tracked_.clear();
+  }
+  // Searched this step: tracked particles that moved m / 4 since their last
+  // search, then the newly fast ones.
+  std::vector<int>& chk = track_check_;
+  chk.clear();
+  const double again2 = 0.0625 * m * m * (1 - 1e-9);
+  for (int i : tracked_)
+    if (norm2(p_.x[i] - track_ref_[std::size_t(i)]) > again2) chk.push_back(i);
+  for (int i : fast)
+    if (!track_flag_[std::size_t(i)]) {
+      track_flag_[std::size_t(i)] = 1;
+      tracked_.push_back(i);
+      chk.push_back(i);
+    }
+  // Tracked particles only grow until the next build; past n / 8 the
+  // searches cost about a rebuild.
+  if (tracked_.size() > std::size_t(n) / 8 + 64) return false;
+  if (chk.empty()) return true;
+  for (int i : chk) track_ref_[std::size_t(i)] = p_.x[i];
+  extra_searches_ += long(chk.size());
+
+  double rmax = 0;
+  for (int i : tracked_) rmax = std::max(rmax, p_.radius[i]);
+  const FastGrid g = bin_fast(tracked_, 2 * rmax + gap_ + m);
+  const std::vector<int>& fcs = fast_cell_start_;
+  const std::vector<int>& fcl = fast_cell_list_;
+  auto listed = [&](int a, int b) {  // a < b
+    const auto first = nl_.j.begin() + nl_.offset[a], last = nl_.j.begin() + nl_.offset[a + 1];
+    const auto it = std::lower_bound(first, last, b);
+    return it != last && *it == b;
+  };
+  auto one_body = [&](int a, int b) { return p_.body[a] >= 0 && p_.body[a] == p_.body[b]; };
+  const int nc = int(chk.size());
+  constexpr int kChunk = 64;
+  const int nchunks = (nc + kChunk - 1) / kChunk;
+  if (int(extra_runs_.size()) < nchunks) extra_runs_.resize(std::size_t(nchunks));
+  // Padded against round-off like the reach tests of the exact search.
+  const double pad = 1 + 1e-9, abs_pad = 1e-12 * skin_;
+  const double slow_reach = (gap_ + tau + 0.25 * m) * pad + abs_pad;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(cfg_.threads)
+  for (int c = 0; c < nchunks; ++c) {
+    std::vector<std::pair<int, int>> out;
+    out.swap(extra_runs_[std::size_t(c)]);
+    out.clear();
+    std::vector<int> near;
+    for (int q = c * kChunk; q < std::min(nc, (c + 1) * kChunk); ++q) {
+      const int i = chk[std::size_t(q)];
+      const Vec3 xi = p_.x[i];
+      const double ri = p_.radius[i];
+      // Slow partners by their binned positions (near_reference's test).
+      near.clear();
+      nl_.near_reference(xi, ri, slow_reach, near);
+      for (int j : near) {
+        if (track_flag_[std::size_t(j)] || one_body(i, j)) continue;
+        const int a = std::min(i, j), b = std::max(i, j);
+        if (!listed(a, b)) out.push_back({a, b});
+      }
+      // Tracked partners at their current positions.
+      int ix, iy, iz;
+      g.cell_of(xi, ix, iy, iz);
+      const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, g.gx - 1);
+      for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.gz - 1); ++z)
+        for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.gy - 1); ++y) {
+          const int row = (z * g.gy + y) * g.gx;
+          for (int k = fcs[std::size_t(row + x0)]; k < fcs[std::size_t(row + x1 + 1)]; ++k) {
+            const int j = fcl[std::size_t(k)];
+            if (j == i || one_body(i, j)) continue;
+            const double cut = (ri + p_.radius[j] + gap_ + m) * pad + abs_pad;
+            if (norm2(xi - p_.x[j]) >= cut * cut) continue;
+            const int a = std::min(i, j), b = std::max(i, j);
+            if (!listed(a, b)) out.push_back({a, b});
+          }
+        }
+    }
+    out.swap(extra_runs_[std::size_t(c)]);
+  }
+  std::vector<std::pair<int, int>>& pairs = extra_found_;
+  pairs.clear();
+  for (int c = 0; c < nchunks; ++c)
+    pairs.insert(pairs.end(), extra_runs_[std::size_t(c)].begin(), extra_runs_[std::size_t(c)].end());
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  // Joined with the candidates kept so far (both sorted), histories kept.
+  extra_next_.clear();
+  std::size_t e = 0;
+  for (const auto& [a, b] : pairs) {
+    for (; e < extra_.size() && std::make_pair(extra_[e].a, extra_[e].b) < std::make_pair(a, b); ++e)
+      extra_next_.push_back(extra_[e]);
+    if (e < extra_.size() && extra_[e].a == a && extra_[e].b == b)
+      extra_next_.push_back(extra_[e++]);
+    else
+      extra_next_.push_back({a, b, {}});
+  }
+  for (; e < extra_.size(); ++e) extra_next_.push_back(extra_[e]);
   extra_.swap(extra_next_);
   return true;
 }

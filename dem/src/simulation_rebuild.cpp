@@ -60,6 +60,7 @@ void Simulation::rebuild() {
   }
   nl_.rebuild_keep_history(p_, skin_ + gap_, cfg_.threads, reorder ? &order : nullptr, &extra_);
   extra_.clear();  // now in the list, histories carried
+  forget_tracking();
   pair_force_.resize(nl_.num_pairs());
   index_bonds();
   copy_positions(p_.x, x_ref_, cfg_.threads);

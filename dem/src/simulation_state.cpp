@@ -294,6 +294,7 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
     s.wall_searches_ = s.rebuilds_;
   }
   s.extra_.clear();
+  s.forget_tracking();  // the next step searches every fast particle again
   if (version >= 5) {
     const auto a = r.get_vec<int>("extra pair firsts");
     const auto b = r.get_vec<int>("extra pair seconds");

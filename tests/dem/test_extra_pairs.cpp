@@ -12,6 +12,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "biotill/common/error.hpp"
 #include "helpers.hpp"
 
 using namespace dem_test;
@@ -20,8 +21,9 @@ namespace {
 // 12 x 12 x 5 spheres (r = 2 mm, 0.2 mm apart, no gravity) and 4 spheres
 // shot through them at 8 m/s: the skin is 1 mm, so a rebuild at the first
 // missing pair comes every few dozen steps.
-Simulation projectile_bed(int threads, bool extra_pairs) {
+Simulation projectile_bed(int threads, bool extra_pairs, double margin = SimulationConfig{}.extra_pair_margin) {
   SimulationConfig c;
+  c.extra_pair_margin = margin;
   c.dt = 4e-6;
   c.gravity = {0, 0, 0};
   c.threads = threads;
@@ -98,4 +100,37 @@ TEST(DemExtraPairs, CheckpointWithExtraPairsResumesBitwise) {
   ASSERT_EQ(ref.size(), got.size());
   EXPECT_EQ(std::memcmp(ref.data(), got.data(), ref.size() * sizeof(double)), 0);
   EXPECT_EQ(resumed.num_rebuilds(), whole.num_rebuilds());
+}
+
+TEST(DemExtraPairs, CandidateMarginGivesBitwiseTheForcesOfSearchingEveryStep) {
+  // Margin 0 searches every fast particle on every step; with a margin the
+  // candidates are a superset, searched again only after a quarter margin.
+  Simulation every = projectile_bed(1, true, 0.0);
+  const auto ref = run(every, 1500);
+  ASSERT_GT(every.num_extra_searches(), 0);
+  for (double margin : {0.5, 1.0, 2.0}) {
+    Simulation cand = projectile_bed(2, true, margin);
+    const auto got = run(cand, 1500);
+    ASSERT_EQ(ref.size(), got.size());
+    EXPECT_EQ(std::memcmp(ref.data(), got.data(), ref.size() * sizeof(double)), 0) << "margin " << margin;
+    EXPECT_EQ(cand.num_rebuilds(), every.num_rebuilds()) << "margin " << margin;
+    EXPECT_EQ(cand.num_contacts(), every.num_contacts()) << "margin " << margin;
+    EXPECT_GE(cand.num_extra_pairs(), every.num_extra_pairs()) << "margin " << margin;
+    RecordProperty("searches_margin_" + std::to_string(int(10 * margin)), std::to_string(cand.num_extra_searches()));
+    if (margin >= 1.0) EXPECT_LT(2 * cand.num_extra_searches(), every.num_extra_searches()) << "margin " << margin;
+  }
+  RecordProperty("searches_every_step", std::to_string(every.num_extra_searches()));
+}
+
+TEST(DemExtraPairs, MarginOutsideZeroToTwoSkinsIsRefused) {
+  for (double bad : {-0.1, 2.5}) {
+    SimulationConfig c;
+    c.extra_pair_margin = bad;
+    try {
+      Simulation sim(table(cohesive_spec(true)), c);
+      ADD_FAILURE() << "margin " << bad << " accepted";
+    } catch (const biotill::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("extra_pair_margin"), std::string::npos) << e.what();
+    }
+  }
 }

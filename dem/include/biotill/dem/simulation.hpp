@@ -39,6 +39,12 @@ struct SimulationConfig {
   /// (simulation_extra_pairs.cpp). false: rebuild at the first missing pair
   /// (the trajectory of the classic rule, bitwise, without reordering).
   bool extra_pairs = true;
+  /// Margin of the extra-pair candidates, in skins (0..2; 0: search every
+  /// step). The fast particles' unlisted pairs within reach + margin are kept
+  /// as candidates, and a fast particle is searched again only after moving
+  /// a quarter margin; forces are bitwise those of a search every step
+  /// (simulation_extra_pairs.cpp). Ignored with bonds.
+  double extra_pair_margin = 1.0;
   /// Simultaneous wall contacts a particle may have (1..kMaxWallSlots). A
   /// particle on a mesh edge sampled finer than its size touches one vertex or
   /// edge per segment (blade meshes: up to ~12); memory grows ~150 B per slot.
@@ -145,6 +151,8 @@ class Simulation {
   long num_rebuilds() const { return rebuilds_; }
   /// Pairs in reach outside the neighbour list, computed apart (SimulationConfig::extra_pairs).
   std::size_t num_extra_pairs() const { return extra_.size(); }
+  /// Fast particles searched for extra pairs so far (one per particle and step searched).
+  long num_extra_searches() const { return extra_searches_; }
   /// Wall-candidate searches (at every rebuild, and alone when only walls moved).
   long num_wall_searches() const { return wall_searches_; }
   /// Memory of particle, neighbour, history and force buffers, bytes.
@@ -171,6 +179,11 @@ class Simulation {
   bool pair_list_complete(double dmax);      // simulation_verlet.cpp
   void collect_moved(double t, std::vector<int>& out);  // simulation_verlet.cpp: |x - x_ref| > t, ascending
   bool refresh_extra_pairs();                // simulation_extra_pairs.cpp
+  bool search_extra_pairs(const std::vector<int>& fast);   // every step (margin 0)
+  bool track_extra_pairs(const std::vector<int>& fast);    // candidates with a margin
+  void forget_tracking();                                  // tracked set emptied (list rebuilt)
+  struct FastGrid;                                         // simulation_extra_pairs.cpp
+  FastGrid bin_fast(const std::vector<int>& set, double reach);
   void extra_pair_forces();                  // simulation_extra_pairs.cpp
   double max_radius() const;                 // simulation_rebuild.cpp
   bool wall_candidates_stale(double dmax) const;  // simulation_verlet.cpp
@@ -236,6 +249,12 @@ class Simulation {
   std::vector<int> fast_cell_start_, fast_cell_list_, fast_cell_of_;  // refresh_extra_pairs: fast-particle grid
   std::vector<std::vector<std::pair<int, int>>> extra_runs_;  // refresh_extra_pairs: per-chunk pairs
   std::vector<std::pair<int, int>> extra_found_;             // refresh_extra_pairs: joined, sorted
+  // track_extra_pairs: particles fast since the last build, each with the
+  // position of its last search (simulation_extra_pairs.cpp).
+  std::vector<int> tracked_, track_check_;
+  std::vector<char> track_flag_;
+  std::vector<Vec3> track_ref_;
+  long extra_searches_ = 0;
   std::vector<int> index_of_id_;
   // Wall contacts: cfg_.wall_slots per particle, with per-slot results.
   std::vector<WallSlot> slots_;
