@@ -42,13 +42,60 @@ struct Simulation::FastGrid {
   Vec3 lo;
   double h = 0;
   int gx = 1, gy = 1, gz = 1;
+  const std::vector<int>* start = nullptr;  // per cell: first entry of list (+ one end)
+  const std::vector<int>* list = nullptr;   // particle indices, by cell
   int cell_of(Vec3 x, int& ix, int& iy, int& iz) const {
     ix = std::min(int((x.x - lo.x) / h), gx - 1);
     iy = std::min(int((x.y - lo.y) / h), gy - 1);
     iz = std::min(int((x.z - lo.z) / h), gz - 1);
     return (iz * gy + iy) * gx + ix;
   }
+  /// f(j) for every binned particle j in the 27 cells around x.
+  template <class F>
+  void for_near(Vec3 x, F&& f) const {
+    int ix, iy, iz;
+    cell_of(x, ix, iy, iz);
+    const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, gx - 1);
+    for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, gz - 1); ++z)
+      for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, gy - 1); ++y) {
+        const int row = (z * gy + y) * gx;
+        for (int k = (*start)[std::size_t(row + x0)]; k < (*start)[std::size_t(row + x1 + 1)]; ++k)
+          f((*list)[std::size_t(k)]);
+      }
+  }
 };
+
+namespace {
+// Whether the pair (a, b), a < b, is in the neighbour list (rows sorted).
+bool listed(const NeighborList& nl, int a, int b) {
+  const auto first = nl.j.begin() + nl.offset[a], last = nl.j.begin() + nl.offset[a + 1];
+  const auto it = std::lower_bound(first, last, b);
+  return it != last && *it == b;
+}
+}  // namespace
+
+// Pairs found by fn(q, out) for each q < count, in fixed chunks of 64 in
+// parallel; joined in chunk order into extra_found_, sorted, without repeats.
+template <class F>
+void Simulation::find_in_chunks(int count, F&& fn) {
+  constexpr int kChunk = 64;
+  const int nchunks = (count + kChunk - 1) / kChunk;
+  if (int(extra_runs_.size()) < nchunks) extra_runs_.resize(std::size_t(nchunks));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(cfg_.threads)
+  for (int c = 0; c < nchunks; ++c) {
+    std::vector<std::pair<int, int>> out;  // local while it grows (headers share cache lines)
+    out.swap(extra_runs_[std::size_t(c)]);
+    out.clear();
+    for (int q = c * kChunk; q < std::min(count, (c + 1) * kChunk); ++q) fn(q, out);
+    out.swap(extra_runs_[std::size_t(c)]);
+  }
+  std::vector<std::pair<int, int>>& pairs = extra_found_;
+  pairs.clear();
+  for (int c = 0; c < nchunks; ++c)
+    pairs.insert(pairs.end(), extra_runs_[std::size_t(c)].begin(), extra_runs_[std::size_t(c)].end());
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+}
 
 Simulation::FastGrid Simulation::bin_fast(const std::vector<int>& set, double reach) {
   FastGrid g;
@@ -81,6 +128,8 @@ Simulation::FastGrid Simulation::bin_fast(const std::vector<int>& set, double re
   // fcs[c] now ends cell c; placing from the back moves it down to the
   // cell's start (ascending index within a cell), no fill copy needed.
   for (int q = nf - 1; q >= 0; --q) fcl[std::size_t(--fcs[std::size_t(fco[std::size_t(q)])])] = set[std::size_t(q)];
+  g.start = &fcs;
+  g.list = &fcl;
   return g;
 }
 
@@ -122,63 +171,32 @@ bool Simulation::search_extra_pairs(const std::vector<int>& fast) {
   double rmax = 0;
   for (int i : fast) rmax = std::max(rmax, p_.radius[i]);
   const FastGrid g = bin_fast(fast, 2 * rmax + gap_);
-  const std::vector<int>& fcs = fast_cell_start_;
-  const std::vector<int>& fcl = fast_cell_list_;
-
-  auto listed = [&](int a, int b) {  // a < b
-    const auto first = nl_.j.begin() + nl_.offset[a], last = nl_.j.begin() + nl_.offset[a + 1];
-    const auto it = std::lower_bound(first, last, b);
-    return it != last && *it == b;
-  };
   auto in_reach = [&](int a, int b) {
     if (p_.body[a] >= 0 && p_.body[a] == p_.body[b]) return false;  // one rigid clump
     const double reach = p_.radius[a] + p_.radius[b] + gap_;
     const double r2 = norm2(p_.x[a] - p_.x[b]);
     return r2 < reach * reach && r2 != 0.0;
   };
-  // Fixed chunks of the fast list, joined in order; sorted afterwards.
-  constexpr int kChunk = 64;
-  const int nchunks = (nf + kChunk - 1) / kChunk;
-  if (int(extra_runs_.size()) < nchunks) extra_runs_.resize(std::size_t(nchunks));
   const double slow_reach = gap_ + tau * (1 + 1e-9) + 1e-12 * skin_;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(cfg_.threads)
-  for (int c = 0; c < nchunks; ++c) {
-    std::vector<std::pair<int, int>> out;
-    out.swap(extra_runs_[std::size_t(c)]);
-    out.clear();
-    std::vector<int> near;
-    for (int q = c * kChunk; q < std::min(nf, (c + 1) * kChunk); ++q) {
-      const int i = fast[std::size_t(q)];
-      const Vec3 xi = p_.x[i];
-      // Fast-slow: slow partners near their binned positions.
-      near.clear();
-      nl_.near_reference(xi, p_.radius[i], slow_reach, near);
-      for (int j : near) {
-        if (fast_flag_[std::size_t(j)] || !in_reach(i, j)) continue;
-        const int a = std::min(i, j), b = std::max(i, j);
-        if (!listed(a, b)) out.push_back({a, b});
-      }
-      // Fast-fast: each pair once, from its smaller index.
-      int ix, iy, iz;
-      g.cell_of(xi, ix, iy, iz);
-      const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, g.gx - 1);
-      for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.gz - 1); ++z)
-        for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.gy - 1); ++y) {
-          const int row = (z * g.gy + y) * g.gx;
-          for (int k = fcs[std::size_t(row + x0)]; k < fcs[std::size_t(row + x1 + 1)]; ++k) {
-            const int j = fcl[std::size_t(k)];
-            if (j > i && in_reach(i, j) && !listed(i, j)) out.push_back({i, j});
-          }
-        }
+  find_in_chunks(nf, [&](int q, std::vector<std::pair<int, int>>& out) {
+    const int i = fast[std::size_t(q)];
+    const Vec3 xi = p_.x[i];
+    // Fast-slow: slow partners near their binned positions.
+    thread_local std::vector<int> near;  // reused: searched for hundreds of particles a step
+    near.clear();
+    nl_.near_reference(xi, p_.radius[i], slow_reach, near);
+    for (int j : near) {
+      if (fast_flag_[std::size_t(j)] || !in_reach(i, j)) continue;
+      const int a = std::min(i, j), b = std::max(i, j);
+      if (!listed(nl_, a, b)) out.push_back({a, b});
     }
-    out.swap(extra_runs_[std::size_t(c)]);
-  }
+    // Fast-fast: each pair once, from its smaller index.
+    g.for_near(xi, [&](int j) {
+      if (j > i && in_reach(i, j) && !listed(nl_, i, j)) out.push_back({i, j});
+    });
+  });
   for (int i : fast) fast_flag_[std::size_t(i)] = 0;
-  std::vector<std::pair<int, int>>& pairs = extra_found_;
-  pairs.clear();
-  for (int c = 0; c < nchunks; ++c)
-    pairs.insert(pairs.end(), extra_runs_[std::size_t(c)].begin(), extra_runs_[std::size_t(c)].end());
-  std::sort(pairs.begin(), pairs.end());
+  const std::vector<std::pair<int, int>>& pairs = extra_found_;
   if (!bonds_.empty() && !pairs.empty()) return false;
   // Histories carried from the last step's extra pairs (both sorted).
   extra_next_.clear();
@@ -225,64 +243,32 @@ bool Simulation::track_extra_pairs(const std::vector<int>& fast) {
   double rmax = 0;
   for (int i : tracked_) rmax = std::max(rmax, p_.radius[i]);
   const FastGrid g = bin_fast(tracked_, 2 * rmax + gap_ + m);
-  const std::vector<int>& fcs = fast_cell_start_;
-  const std::vector<int>& fcl = fast_cell_list_;
-  auto listed = [&](int a, int b) {  // a < b
-    const auto first = nl_.j.begin() + nl_.offset[a], last = nl_.j.begin() + nl_.offset[a + 1];
-    const auto it = std::lower_bound(first, last, b);
-    return it != last && *it == b;
-  };
   auto one_body = [&](int a, int b) { return p_.body[a] >= 0 && p_.body[a] == p_.body[b]; };
-  const int nc = int(chk.size());
-  constexpr int kChunk = 64;
-  const int nchunks = (nc + kChunk - 1) / kChunk;
-  if (int(extra_runs_.size()) < nchunks) extra_runs_.resize(std::size_t(nchunks));
   // Padded against round-off like the reach tests of the exact search.
   const double pad = 1 + 1e-9, abs_pad = 1e-12 * skin_;
   const double slow_reach = (gap_ + tau + 0.25 * m) * pad + abs_pad;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(cfg_.threads)
-  for (int c = 0; c < nchunks; ++c) {
-    std::vector<std::pair<int, int>> out;
-    out.swap(extra_runs_[std::size_t(c)]);
-    out.clear();
-    std::vector<int> near;
-    for (int q = c * kChunk; q < std::min(nc, (c + 1) * kChunk); ++q) {
-      const int i = chk[std::size_t(q)];
-      const Vec3 xi = p_.x[i];
-      const double ri = p_.radius[i];
-      // Slow partners by their binned positions (near_reference's test).
-      near.clear();
-      nl_.near_reference(xi, ri, slow_reach, near);
-      for (int j : near) {
-        if (track_flag_[std::size_t(j)] || one_body(i, j)) continue;
-        const int a = std::min(i, j), b = std::max(i, j);
-        if (!listed(a, b)) out.push_back({a, b});
-      }
-      // Tracked partners at their current positions.
-      int ix, iy, iz;
-      g.cell_of(xi, ix, iy, iz);
-      const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, g.gx - 1);
-      for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.gz - 1); ++z)
-        for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.gy - 1); ++y) {
-          const int row = (z * g.gy + y) * g.gx;
-          for (int k = fcs[std::size_t(row + x0)]; k < fcs[std::size_t(row + x1 + 1)]; ++k) {
-            const int j = fcl[std::size_t(k)];
-            if (j == i || one_body(i, j)) continue;
-            const double cut = (ri + p_.radius[j] + gap_ + m) * pad + abs_pad;
-            if (norm2(xi - p_.x[j]) >= cut * cut) continue;
-            const int a = std::min(i, j), b = std::max(i, j);
-            if (!listed(a, b)) out.push_back({a, b});
-          }
-        }
-    }
-    out.swap(extra_runs_[std::size_t(c)]);
-  }
-  std::vector<std::pair<int, int>>& pairs = extra_found_;
-  pairs.clear();
-  for (int c = 0; c < nchunks; ++c)
-    pairs.insert(pairs.end(), extra_runs_[std::size_t(c)].begin(), extra_runs_[std::size_t(c)].end());
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  find_in_chunks(int(chk.size()), [&](int q, std::vector<std::pair<int, int>>& out) {
+    const int i = chk[std::size_t(q)];
+    const Vec3 xi = p_.x[i];
+    const double ri = p_.radius[i];
+    auto keep = [&](int j) {
+      const int a = std::min(i, j), b = std::max(i, j);
+      if (!listed(nl_, a, b)) out.push_back({a, b});
+    };
+    // Slow partners by their binned positions (near_reference's test).
+    thread_local std::vector<int> near;  // reused: searched for hundreds of particles a step
+    near.clear();
+    nl_.near_reference(xi, ri, slow_reach, near);
+    for (int j : near)
+      if (!track_flag_[std::size_t(j)] && !one_body(i, j)) keep(j);
+    // Tracked partners at their current positions.
+    g.for_near(xi, [&](int j) {
+      if (j == i || one_body(i, j)) return;
+      const double cut = (ri + p_.radius[j] + gap_ + m) * pad + abs_pad;
+      if (norm2(xi - p_.x[j]) < cut * cut) keep(j);
+    });
+  });
+  const std::vector<std::pair<int, int>>& pairs = extra_found_;
   // Joined with the candidates kept so far (both sorted), histories kept.
   extra_next_.clear();
   std::size_t e = 0;

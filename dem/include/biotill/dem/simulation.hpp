@@ -184,6 +184,8 @@ class Simulation {
   void forget_tracking();                                  // tracked set emptied (list rebuilt)
   struct FastGrid;                                         // simulation_extra_pairs.cpp
   FastGrid bin_fast(const std::vector<int>& set, double reach);
+  template <class F>
+  void find_in_chunks(int count, F&& fn);                 // simulation_extra_pairs.cpp
   void extra_pair_forces();                  // simulation_extra_pairs.cpp
   double max_radius() const;                 // simulation_rebuild.cpp
   bool wall_candidates_stale(double dmax) const;  // simulation_verlet.cpp
