@@ -160,7 +160,7 @@ void BM_DemBladeBed(benchmark::State& state) {
   sim.add_mesh(std::move(blade));
   sim.run(env_long("BIOTILL_BENCH_ENTRY_STEPS", 150));
   const long rb0 = sim.num_rebuilds(), ws0 = sim.num_wall_searches(), st0 = sim.steps_done();
-  const long xs0 = sim.num_extra_searches();
+  const long xs0 = sim.num_extra_searches(), wp0 = sim.num_wall_particle_searches();
   for (auto _ : state) sim.step();
   const long steps = sim.steps_done() - st0;
   state.SetItemsProcessed(state.iterations() * n);  // items/s = particle-steps/s
@@ -170,6 +170,7 @@ void BM_DemBladeBed(benchmark::State& state) {
   state.counters["extra_pairs_at_end"] = double(sim.num_extra_pairs());
   state.counters["extra_searches_per_step"] = double(sim.num_extra_searches() - xs0) / double(steps);
   state.counters["wall_searches_per_step"] = double(sim.num_wall_searches() - ws0) / double(steps);
+  state.counters["wall_particle_searches_per_step"] = double(sim.num_wall_particle_searches() - wp0) / double(steps);
   state.counters["mesh_triangles"] = double(ntri);
   state.counters["blade_Fx_N"] = sim.mesh(0).force().x;
   state.counters["blade_Fz_N"] = sim.mesh(0).force().z;

@@ -135,8 +135,9 @@ void Simulation::step() {
   if (rebuild_now) {
     rebuild();
   } else if ((!meshes_.empty() || !planes_.empty()) && wall_candidates_stale(dmax)) {
-    build_wall_candidates(max_radius());
-    cand_excess_ = dmax;
+    build_wall_candidates(max_radius(), true);
+    // Kept particles keep older references: the bound takes every search's.
+    cand_excess_ = std::max(cand_excess_, dmax);
   }
   compute_forces(true);  // includes the closing half kick
   time_ += cfg_.dt;

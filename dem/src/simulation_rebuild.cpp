@@ -78,18 +78,41 @@ double Simulation::max_radius() const {
 // Wall candidates: planes and triangles within r + skin + gap of the centre,
 // per particle in the order planes, then mesh m, triangle t ascending
 // (binned = brute force). One search per particle, in fixed blocks (below).
-void Simulation::build_wall_candidates(double rmax) {
+void Simulation::build_wall_candidates(double rmax, bool partial) {
   const int n = int(p_.size());
   ++wall_searches_;
-  copy_positions(p_.x, x_cref_, cfg_.threads);
+  const int np = int(planes_.size());
+  // A partial search keeps a particle's candidates when they cannot have
+  // changed: the planes have not moved since the last search (so its plane
+  // candidates, found at x_cref_, stay valid while |x - x_cref_| + d_wall <=
+  // skin, the test of wall_candidates_stale), it has no mesh candidates, and
+  // x_cref_ lies farther than r + gap + 2 skin from the box of the current
+  // mesh vertices: until the next search the particle and the mesh close by
+  // at most a skin, so no triangle comes within r + gap + skin of it. The
+  // kept lists are supersets in the same order (planes ascending), so the
+  // wall contacts are bitwise those of a full search.
+  if (partial) {
+    partial = !cfg_.full_wall_search && int(cand_off_.size()) == n + 1 && int(x_cref_.size()) == n &&
+              int(plane_ref_.size()) == np;
+    for (int k = 0; partial && k < np; ++k) {
+      const Vec3 d = planes_[k].point - plane_ref_[k];
+      partial = d.x == 0 && d.y == 0 && d.z == 0;
+    }
+  }
+  if (!partial) x_cref_.resize(std::size_t(n));
   for (auto& m : meshes_) m.mark_reference();
   plane_ref_.resize(planes_.size());
   for (std::size_t k = 0; k < planes_.size(); ++k) plane_ref_[k] = planes_[k].point;
-  cand_off_.assign(n + 1, 0);
-  cand_.clear();
-  if (meshes_.empty() && planes_.empty()) return;
+  std::vector<int>& off = cand_off_next_;
+  off.assign(n + 1, 0);
+  if (meshes_.empty() && planes_.empty()) {
+    copy_positions(p_.x, x_cref_, cfg_.threads);
+    cand_off_.swap(off);
+    cand_.clear();
+    return;
+  }
   if (!meshes_.empty()) tri_bins_.build(meshes_, 2 * (rmax + skin_ + gap_));
-  const int np = int(planes_.size());
+  const double keep2 = 0.25 * skin_ * skin_;  // kept only with half the skin left
   // Fixed blocks of particles taken dynamically (the particles near a mesh,
   // whose searches cost most, sit in a few blocks), each filling its own
   // buffer; joined in block order, so the result does not depend on the
@@ -98,7 +121,8 @@ void Simulation::build_wall_candidates(double rmax) {
   const int nblocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<std::int64_t>>& buf = cand_scratch_;
   if (int(buf.size()) < nblocks) buf.resize(std::size_t(nblocks));
-#pragma omp parallel num_threads(cfg_.threads)
+  long searched = 0;
+#pragma omp parallel num_threads(cfg_.threads) reduction(+ : searched)
   {
     std::vector<int> near;
 #pragma omp for schedule(dynamic, 1)
@@ -113,6 +137,19 @@ void Simulation::build_wall_candidates(double rmax) {
       for (int i = lo; i < hi; ++i) {
         const std::size_t first = out.size();
         const Vec3 xi = p_.x[i];
+        if (partial) {
+          const int o0 = cand_off_[i], o1 = cand_off_[i + 1];
+          const bool has_mesh = o1 > o0 && cand_[std::size_t(o1 - 1)] >= np;  // mesh keys follow the planes
+          const Vec3 xc = x_cref_[std::size_t(i)];
+          if (!has_mesh && norm2(xi - xc) <= keep2 &&
+              !(!meshes_.empty() && tri_bins_.near_box(xc, p_.radius[i] + gap_ + 2 * skin_))) {
+            out.insert(out.end(), cand_.begin() + o0, cand_.begin() + o1);
+            off[i + 1] = o1 - o0;
+            continue;
+          }
+        }
+        ++searched;
+        x_cref_[std::size_t(i)] = xi;
         const double cut = p_.radius[i] + skin_ + gap_;
         for (int k = 0; k < np; ++k) {
           const double d = dot(xi - planes_[k].point, planes_[k].normal);
@@ -125,12 +162,14 @@ void Simulation::build_wall_candidates(double rmax) {
             tri_bins_.query(xi, cut, near);
           for (int g : near) out.push_back(mesh_key(tri_bins_.mesh_of(g), tri_bins_.local_of(g)));
         }
-        cand_off_[i + 1] = int(out.size() - first);
+        off[i + 1] = int(out.size() - first);
       }
       out.swap(buf[std::size_t(b)]);
     }
   }
-  for (int i = 0; i < n; ++i) cand_off_[i + 1] += cand_off_[i];
+  wall_particle_searches_ += searched;
+  for (int i = 0; i < n; ++i) off[i + 1] += off[i];
+  cand_off_.swap(off);
   cand_.resize(cand_off_[n]);
 #pragma omp parallel for schedule(dynamic, 4) num_threads(cfg_.threads)
   for (int b = 0; b < nblocks; ++b)

@@ -91,16 +91,20 @@ bool TriangleBins::near(int g, Vec3 x, double cut2) const {
   return h.dist2 < cut2;
 }
 
+bool TriangleBins::near_box(Vec3 x, double cut) const {
+  if (nx_ == 0) return false;
+  const double pad = cut * (1 + 1e-9) + 1e-12;
+  return !(x.x + pad < lo_.x || x.x - pad > hi_.x || x.y + pad < lo_.y || x.y - pad > hi_.y ||
+           x.z + pad < lo_.z || x.z - pad > hi_.z);
+}
+
 void TriangleBins::query(Vec3 x, double cut, std::vector<int>& out) const {
   out.clear();
-  if (nx_ == 0) return;
-  // Padded box: a triangle passing the exact test by rounding is still found.
-  const double pad = cut * (1 + 1e-9) + 1e-12;
   // Most particles of a bed are far from every mesh: reject them on the
   // meshes' bounding box before any cell arithmetic.
-  if (x.x + pad < lo_.x || x.x - pad > hi_.x || x.y + pad < lo_.y || x.y - pad > hi_.y ||
-      x.z + pad < lo_.z || x.z - pad > hi_.z)
-    return;
+  if (!near_box(x, cut)) return;
+  // Padded box: a triangle passing the exact test by rounding is still found.
+  const double pad = cut * (1 + 1e-9) + 1e-12;
   const int x0 = cell_index(x.x - pad, lo_.x, inv_, nx_), x1 = cell_index(x.x + pad, lo_.x, inv_, nx_);
   const int y0 = cell_index(x.y - pad, lo_.y, inv_, ny_), y1 = cell_index(x.y + pad, lo_.y, inv_, ny_);
   const int z0 = cell_index(x.z - pad, lo_.z, inv_, nz_), z1 = cell_index(x.z + pad, lo_.z, inv_, nz_);

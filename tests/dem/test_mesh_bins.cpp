@@ -27,6 +27,21 @@ MeshWall vertical_plate(double x0, double x1, double z0, double z1, double y0, i
   return MeshWall(v, t, 0);
 }
 
+// nx x 10 x 3 spheres (r = 2 mm +- 5 %, random slow velocities, seeded),
+// none through the plate of vertical_plate(..., 0.03, ...) in the first 10 columns.
+void add_bed_around_plate(Simulation& sim, int nx, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double y = 0.004 + 0.0058 * j;
+        if (i < 10 && std::abs(y - 0.03) < 0.003) continue;  // not through the plate
+        sim.add_sphere({0.006 + 0.0052 * i, y, 0.003 + 0.0052 * k}, 2e-3 * (1 + 0.05 * u(rng)), 0,
+                       {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)});
+      }
+}
+
 std::vector<double> run_sweep(bool brute, int threads, double* mesh_force) {
   const ContactModelSpec s = cohesive_spec(false);
   SimulationConfig c;
@@ -42,16 +57,7 @@ std::vector<double> run_sweep(bool brute, int threads, double* mesh_force) {
   plate.set_rotation({0.03, 0.03, 0.02}, {1, 0, 0}, [](double) { return 40.0; });
   plate.track_loads(1e-12);  // loads and wear must be thread-count independent too
   sim.add_mesh(std::move(plate));
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (int k = 0; k < 3; ++k)
-    for (int j = 0; j < 10; ++j)
-      for (int i = 0; i < 10; ++i) {
-        const double y = 0.004 + 0.0058 * j;
-        if (std::abs(y - 0.03) < 0.003) continue;  // not through the plate
-        sim.add_sphere({0.006 + 0.0052 * i, y, 0.003 + 0.0052 * k}, 2e-3 * (1 + 0.05 * u(rng)), 0,
-                       {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)});
-      }
+  add_bed_around_plate(sim, 10, 5);
   sim.run(500);
   EXPECT_GE(sim.num_rebuilds(), 2);       // a reorder after the first build
   EXPECT_GT(sim.num_wall_searches(), 4);  // the spinning plate refreshes its candidates
@@ -110,4 +116,58 @@ TEST(DemMeshBins, RotatingMeshBitwiseSameAsBruteForceOneAndTwoThreads) {
   EXPECT_EQ(std::memcmp(brute1.data(), bins2.data(), brute1.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(brute1.data(), brute2.data(), brute1.size() * sizeof(double)), 0);
   EXPECT_GT(f[0], 0.0);  // the plate really hit particles
+}
+
+namespace {
+// A 1 200-sphere bed in a 0.2 x 0.06 m box and the spinning plate near one
+// end: most of the bed is far from the mesh, so a partial wall search keeps
+// those particles' candidates (simulation_rebuild.cpp).
+std::vector<double> run_corner_sweep(bool full, int threads, long* searched, long* searches) {
+  const ContactModelSpec s = cohesive_spec(false);
+  SimulationConfig c;
+  c.dt = 4e-6;
+  c.threads = threads;
+  c.reorder_every = 2;
+  c.skin = 0.4e-3;
+  c.full_wall_search = full;
+  Simulation sim(table(s), c);
+  sim.add_box({0, 0, 0}, {0.2, 0.06, 0.2}, 0);
+  MeshWall plate = vertical_plate(0.008, 0.052, 0.004, 0.036, 0.03, 8);
+  plate.set_rotation({0.03, 0.03, 0.02}, {1, 0, 0}, [](double) { return 40.0; });
+  plate.track_loads(1e-12);
+  sim.add_mesh(std::move(plate));
+  add_bed_around_plate(sim, 37, 7);
+  sim.run(600);
+  *searched = sim.num_wall_particle_searches();
+  *searches = sim.num_wall_searches();
+  std::vector<double> out = state_by_id(sim);
+  const Vec3 fm = sim.mesh(0).force(), tm = sim.mesh(0).torque_about_pivot();
+  for (double q : {fm.x, fm.y, fm.z, tm.x, tm.y, tm.z}) out.push_back(q);
+  const MeshLoads& L = sim.mesh(0).loads();
+  for (int t = 0; t < int(L.size()); ++t)
+    for (double q : {L.normal_force(t), L.shear_force(t), L.wear_volume(t)}) out.push_back(q);
+  for (int k = 0; k < int(sim.num_planes()); ++k) {
+    const Vec3 fp = sim.plane_force(k);
+    for (double q : {fp.x, fp.y, fp.z}) out.push_back(q);
+  }
+  EXPECT_GT(norm(fm), 0.0);  // the plate really hit particles
+  return out;
+}
+}  // namespace
+
+TEST(DemMeshBins, PartialWallSearchBitwiseSameAsFullSearch) {
+  long searched_full, searched_part, n_full, n_part, searched_part2, n_part2;
+  const auto full = run_corner_sweep(true, 1, &searched_full, &n_full);
+  const auto part = run_corner_sweep(false, 1, &searched_part, &n_part);
+  const auto part2 = run_corner_sweep(false, 2, &searched_part2, &n_part2);
+  ASSERT_EQ(full.size(), part.size());
+  EXPECT_EQ(std::memcmp(full.data(), part.data(), full.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(full.data(), part2.data(), full.size() * sizeof(double)), 0);
+  // Kept particles keep older references, so refreshes may come sooner.
+  EXPECT_GE(n_part, n_full);
+  EXPECT_GE(n_full, 4);  // the spinning plate refreshed its candidates
+  EXPECT_EQ(searched_part, searched_part2);
+  RecordProperty("particle_searches_full", std::to_string(searched_full));
+  RecordProperty("particle_searches_partial", std::to_string(searched_part));
+  EXPECT_LT(2 * searched_part, searched_full);  // most of the bed was kept
 }

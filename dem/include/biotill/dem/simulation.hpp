@@ -30,6 +30,7 @@ struct SimulationConfig {
   int threads = 1;              ///< OpenMP threads of every loop
   int reorder_every = 10;       ///< Morton reordering every this many rebuilds (0 = never)
   bool brute_force_mesh_search = false;  ///< test only: every triangle per particle, not the bins
+  bool full_wall_search = false;  ///< test only: search every particle's wall candidates at each refresh
   /// Test only: rebuild the pair list whenever 2 d_max > skin instead of
   /// first checking whether a pair really came into reach (simulation_verlet.cpp).
   bool classic_rebuild_test = false;
@@ -155,6 +156,9 @@ class Simulation {
   long num_extra_searches() const { return extra_searches_; }
   /// Wall-candidate searches (at every rebuild, and alone when only walls moved).
   long num_wall_searches() const { return wall_searches_; }
+  /// Particles whose wall candidates were searched, over all searches (a
+  /// partial search keeps those far from every mesh, simulation_rebuild.cpp).
+  long num_wall_particle_searches() const { return wall_particle_searches_; }
   /// Memory of particle, neighbour, history and force buffers, bytes.
   std::size_t memory_bytes() const;
 
@@ -175,7 +179,7 @@ class Simulation {
  private:
   void ensure_forces();
   void rebuild();                            // simulation_rebuild.cpp
-  void build_wall_candidates(double rmax);  // simulation_rebuild.cpp
+  void build_wall_candidates(double rmax, bool partial = false);  // simulation_rebuild.cpp
   bool pair_list_complete(double dmax);      // simulation_verlet.cpp
   void collect_moved(double t, std::vector<int>& out);  // simulation_verlet.cpp: |x - x_ref| > t, ascending
   bool refresh_extra_pairs();                // simulation_extra_pairs.cpp
@@ -269,7 +273,7 @@ class Simulation {
   std::vector<double> slot_wear_;  // per slot: |F_n| |v_t,rel| for meshes tracking loads
   std::vector<Vec3> wall_part_;    // per kWallBlock block: wall force / mesh torque sums
   // Wall candidates per particle (CSR of keys: planes, then mesh triangles).
-  std::vector<int> cand_off_;
+  std::vector<int> cand_off_, cand_off_next_;
   std::vector<std::int64_t> cand_;
   TriangleBins tri_bins_;  // rebuilt at every wall-candidate search from the current vertices
   std::vector<std::vector<std::int64_t>> cand_scratch_;  // per-thread candidate runs (capacity reused)
@@ -279,6 +283,7 @@ class Simulation {
   std::vector<long> observer_every_;
   double skin_ = 0, gap_ = 0, time_ = 0;
   long steps_ = 0, rebuilds_ = 0, wall_searches_ = 0;
+  long wall_particle_searches_ = 0;  // particles whose wall candidates were searched
   bool forces_valid_ = false;
 };
 

@@ -24,6 +24,10 @@ class TriangleBins {
   /// strictly within cut of x (the same test as brute_force_near).
   void query(Vec3 x, double cut, std::vector<int>& out) const;
 
+  /// Whether x lies within cut of the bounding box of every binned corner
+  /// (padded as in query): false means no triangle is within cut of x.
+  bool near_box(Vec3 x, double cut) const;
+
   int mesh_of(int g) const { return mesh_[g]; }
   int local_of(int g) const { return local_[g]; }
   std::size_t num_triangles() const { return mesh_.size(); }
