@@ -261,6 +261,9 @@ void Simulation::reduce_rows(bool final_kick) {
   const int tid = omp_get_thread_num();
   for (int b; (b = reduce_claims_.next(tid)) >= 0;)
   for (int i = b * kReduceBlock; i < std::min(n, (b + 1) * kReduceBlock); ++i) {
+    // Wall slot forces of a particle 8 ahead: few particles have any, so
+    // the hardware prefetcher does not see them coming.
+    if (i + 8 < n && slot_count_[i + 8] > 0) __builtin_prefetch(&slot_force_[std::size_t(i + 8) * cfg_.wall_slots]);
     Vec3 f = p_.f[i], t = p_.t[i];  // gravity + own entries, from pair_rows
     for (int q = nl_.t_offset[i]; q < nl_.t_offset[i + 1]; ++q) {
       const PairForce& pf = pair_force_[q];

@@ -140,11 +140,29 @@ void Simulation::wall_rows(int& failed, std::string& failure) {
     // add_plane / add_mesh).
     Vec3 acc[64];
     std::fill(acc, acc + nw, Vec3{});
-    for (int i = b * kWallBlock; i < std::min(n, (b + 1) * kWallBlock); ++i) {
+    const int iend = std::min(n, (b + 1) * kWallBlock);
+    // The slots of the next kWallPrefetch particles with candidates,
+    // prefetched: those particles are sparse, and their slot lines missed
+    // the caches (the old-slot lookup took most of wall_contacts).
+    constexpr int kWallPrefetch = 2;
+    int ahead = b * kWallBlock, pending = 0;  // scanned below ahead; pending: prefetched, not reached
+    for (int i = b * kWallBlock; i < iend; ++i) {
       if (cand_off_.empty() || cand_off_[i] == cand_off_[i + 1]) {
         slot_count_[i] = 0;
         continue;
       }
+      if (i < ahead)
+        --pending;
+      else
+        ahead = i + 1;
+      for (; ahead < iend && pending < kWallPrefetch; ++ahead)
+        if (cand_off_[ahead] != cand_off_[ahead + 1]) {
+          const std::size_t s0 = std::size_t(ahead) * cfg_.wall_slots;
+          __builtin_prefetch(&slots_[s0]);
+          __builtin_prefetch(reinterpret_cast<const char*>(&slots_[s0]) + 63);  // a slot may span two lines
+          __builtin_prefetch(&slot_force_[s0], 1);
+          ++pending;
+        }
       int nnew = 0;
       try {
         wall_contacts(i, fresh, nnew);
