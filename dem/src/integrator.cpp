@@ -19,7 +19,7 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
     m2 = std::max(m2, norm2(p.x[i] - x_ref[i]));
   };
   if (claims) {  // the force pass's contiguous per-thread ranges (detail/block_claims.hpp)
-    constexpr int kBlock = 2048;
+    constexpr int kBlock = MovedWatch::kDriftBlock;
     claims->reset((n + kBlock - 1) / kBlock, threads);
 #pragma omp parallel num_threads(threads) reduction(max : maxd2)
     {
@@ -33,6 +33,39 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
 // and a slower core (shared virtual CPUs differ by up to 1.5x) takes fewer.
 #pragma omp parallel for schedule(dynamic, 2048) num_threads(threads) reduction(max : maxd2)
   for (int i = 0; i < n; ++i) one(i, maxd2);
+  return std::sqrt(maxd2);
+}
+
+double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int threads,
+                  detail::BlockClaims& claims, const MovedWatch& watch) {
+  const int n = int(p.size());
+  const double h = 0.5 * dt;
+  const double over2 = watch.over * watch.over;
+  constexpr int kBlock = MovedWatch::kDriftBlock;
+  const int nblocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<int>>& moved = *watch.blocks;
+  if (int(moved.size()) < nblocks) moved.resize(std::size_t(nblocks));
+  double maxd2 = 0;
+  claims.reset(nblocks, threads);
+#pragma omp parallel num_threads(threads) reduction(max : maxd2)
+  {
+    const int tid = omp_get_thread_num();
+    for (int b; (b = claims.next(tid)) >= 0;) {
+      std::vector<int> out;  // local while it grows (the headers in moved share cache lines)
+      out.swap(moved[std::size_t(b)]);
+      out.clear();
+      for (int i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+        p.v[i] += (h * p.inv_mass[i]) * p.f[i];
+        p.w[i] += (h * p.inv_inertia[i]) * p.t[i];
+        p.x[i] += dt * p.v[i];
+        const double d2 = norm2(p.x[i] - x_ref[i]);
+        maxd2 = std::max(maxd2, d2);
+        if (d2 > over2) out.push_back(i);
+      }
+      out.swap(moved[std::size_t(b)]);
+    }
+  }
+  for (int b = nblocks; b < int(moved.size()); ++b) moved[std::size_t(b)].clear();
   return std::sqrt(maxd2);
 }
 

@@ -116,7 +116,13 @@ void Simulation::move_walls() {
 
 void Simulation::step() {
   ensure_forces();
-  double dmax = kick_drift(p_, x_ref_, cfg_.dt, cfg_.threads, &drift_claims_);
+  // The extra-pair check's fast particles come with the drift (without
+  // clumps: their members move again in the bodies' drift).
+  drift_moved_ready_ = cfg_.extra_pairs && bodies_.size() == 0 && skin_ > 0;
+  double dmax = drift_moved_ready_
+                    ? kick_drift(p_, x_ref_, cfg_.dt, cfg_.threads, drift_claims_,
+                                 MovedWatch{extra_fast_threshold(), &drift_moved_})
+                    : kick_drift(p_, x_ref_, cfg_.dt, cfg_.threads, &drift_claims_);
   if (bodies_.size() > 0) {
     bodies_.kick(cfg_.dt, cfg_.threads);
     dmax = std::max(dmax, bodies_.drift(p_, x_ref_, cfg_.dt, cfg_.threads));

@@ -138,14 +138,22 @@ void Simulation::forget_tracking() {
   tracked_.clear();
 }
 
+double Simulation::extra_fast_threshold() const {
+  return 0.5 * skin_ * (1 - 1e-9);  // round-off in d_i must not hide a pair at exactly the skin
+}
+
 bool Simulation::refresh_extra_pairs() {
   const int n = int(p_.size());
   if (int(nl_.offset.size()) != n + 1 || int(x_ref_.size()) != n) return false;
-  // Margin: round-off in d_i must not hide a pair at exactly the skin.
-  const double tau = 0.5 * skin_ * (1 - 1e-9);
+  const double tau = extra_fast_threshold();
   if (!(tau > 0)) return false;
   std::vector<int>& fast = verlet_fast_;
-  collect_moved(tau, fast);
+  if (drift_moved_ready_) {  // collected by this step's kick_drift, blocks in order
+    fast.clear();
+    for (const auto& run : drift_moved_) fast.insert(fast.end(), run.begin(), run.end());
+  } else {
+    collect_moved(tau, fast);
+  }
   if (fast.size() > std::size_t(n) / 16) return false;
   if (fast.empty()) {
     extra_.clear();
@@ -163,7 +171,7 @@ bool Simulation::refresh_extra_pairs() {
 
 bool Simulation::search_extra_pairs(const std::vector<int>& fast) {
   const int n = int(p_.size());
-  const double tau = 0.5 * skin_ * (1 - 1e-9);
+  const double tau = extra_fast_threshold();
   if (int(fast_flag_.size()) != n) fast_flag_.assign(std::size_t(n), 0);
   for (int i : fast) fast_flag_[std::size_t(i)] = 1;
   const int nf = int(fast.size());
@@ -213,7 +221,7 @@ bool Simulation::search_extra_pairs(const std::vector<int>& fast) {
 
 bool Simulation::track_extra_pairs(const std::vector<int>& fast) {
   const int n = int(p_.size());
-  const double tau = 0.5 * skin_ * (1 - 1e-9);
+  const double tau = extra_fast_threshold();
   const double m = cfg_.extra_pair_margin * skin_;
   if (int(track_flag_.size()) != n) {
     track_flag_.assign(std::size_t(n), 0);

@@ -14,6 +14,18 @@ namespace biotill::dem {
 /// per-thread ranges, detail/block_claims.hpp); the result is the same.
 double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int threads,
                   detail::BlockClaims* claims = nullptr);
+
+/// Particles whose displacement since x_ref exceeds a threshold, collected
+/// by kick_drift on its way (the pass reads both positions anyway).
+struct MovedWatch {
+  double over = 0;                          ///< m, threshold (strictly more)
+  std::vector<std::vector<int>>* blocks;    ///< per block of kDriftBlock, ascending
+  static constexpr int kDriftBlock = 2048;  ///< particles per block
+};
+/// As kick_drift with claims; also fills watch.blocks (ascending index over
+/// the blocks in order, whatever the thread count).
+double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int threads,
+                  detail::BlockClaims& claims, const MovedWatch& watch);
 /// v += dt/2 f/m, w += dt/2 t/I.
 void kick(Particles& p, double dt, int threads);
 

@@ -183,6 +183,7 @@ class Simulation {
   bool pair_list_complete(double dmax);      // simulation_verlet.cpp
   void collect_moved(double t, std::vector<int>& out);  // simulation_verlet.cpp: |x - x_ref| > t, ascending
   bool refresh_extra_pairs();                // simulation_extra_pairs.cpp
+  double extra_fast_threshold() const;       // skin / 2, less round-off: "fast" particles
   bool search_extra_pairs(const std::vector<int>& fast);   // every step (margin 0)
   bool track_extra_pairs(const std::vector<int>& fast);    // candidates with a margin
   void forget_tracking();                                  // tracked set emptied (list rebuilt)
@@ -261,6 +262,8 @@ class Simulation {
   std::vector<char> track_flag_;
   std::vector<Vec3> track_ref_;
   long extra_searches_ = 0;
+  std::vector<std::vector<int>> drift_moved_;  // kick_drift: fast particles per block
+  bool drift_moved_ready_ = false;             // drift_moved_ is this step's
   std::vector<int> index_of_id_;
   // Wall contacts: cfg_.wall_slots per particle, with per-slot results.
   std::vector<WallSlot> slots_;
