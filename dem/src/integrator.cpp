@@ -45,9 +45,10 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
   const int nblocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<int>>& moved = *watch.blocks;
   if (int(moved.size()) < nblocks) moved.resize(std::size_t(nblocks));
-  double maxd2 = 0;
+  double maxd2 = 0, maxc2 = 0;  // max is exact: thread-count independent
+  const Vec3* xc = watch.x_cref ? watch.x_cref->data() : nullptr;
   claims.reset(nblocks, threads);
-#pragma omp parallel num_threads(threads) reduction(max : maxd2)
+#pragma omp parallel num_threads(threads) reduction(max : maxd2, maxc2)
   {
     const int tid = omp_get_thread_num();
     for (int b; (b = claims.next(tid)) >= 0;) {
@@ -61,11 +62,13 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
         const double d2 = norm2(p.x[i] - x_ref[i]);
         maxd2 = std::max(maxd2, d2);
         if (d2 > over2) out.push_back(i);
+        if (xc) maxc2 = std::max(maxc2, norm2(p.x[i] - xc[i]));
       }
       out.swap(moved[std::size_t(b)]);
     }
   }
   for (int b = nblocks; b < int(moved.size()); ++b) moved[std::size_t(b)].clear();
+  if (watch.max_cref) *watch.max_cref = std::sqrt(maxc2);
   return std::sqrt(maxd2);
 }
 

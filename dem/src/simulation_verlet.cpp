@@ -126,14 +126,17 @@ bool Simulation::pair_list_complete(double dmax) {
   return !missing;
 }
 
-bool Simulation::wall_candidates_stale(double dmax) const {
+bool Simulation::wall_candidates_stale(double dmax) {
   double dwall = 0;
   for (const auto& m : meshes_) dwall = std::max(dwall, m.max_displacement());
   for (std::size_t k = 0; k < planes_.size(); ++k) dwall = std::max(dwall, norm(planes_[k].point - plane_ref_[k]));
   // |x - x_cref| <= |x - x_ref| + |x_cref - x_ref|: the exact pass only
   // when this bound is not enough.
-  if (dmax + cand_excess_ + dwall <= skin_) return false;
-  return max_distance(p_.x, x_cref_, cfg_.threads) + dwall > skin_;
+  cref_test_used_ = dmax + cand_excess_ + dwall > skin_;
+  if (!cref_test_used_) return false;
+  // The exact pass, done by this step's kick_drift when the last step needed it too.
+  const double dc = drift_cref_ready_ ? drift_cref_max_ : max_distance(p_.x, x_cref_, cfg_.threads);
+  return dc + dwall > skin_;
 }
 
 }  // namespace biotill::dem

@@ -20,6 +20,10 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
 struct MovedWatch {
   double over = 0;                          ///< m, threshold (strictly more)
   std::vector<std::vector<int>>* blocks;    ///< per block of kDriftBlock, ascending
+  /// Optional second reference (same indexing): its largest displacement
+  /// goes to *max_cref (m).
+  const std::vector<Vec3>* x_cref = nullptr;
+  double* max_cref = nullptr;
   static constexpr int kDriftBlock = 2048;  ///< particles per block
 };
 /// As kick_drift with claims; also fills watch.blocks (ascending index over

@@ -193,7 +193,7 @@ class Simulation {
   void find_in_chunks(int count, F&& fn);                 // simulation_extra_pairs.cpp
   void extra_pair_forces();                  // simulation_extra_pairs.cpp
   double max_radius() const;                 // simulation_rebuild.cpp
-  bool wall_candidates_stale(double dmax) const;  // simulation_verlet.cpp
+  bool wall_candidates_stale(double dmax);  // simulation_verlet.cpp
   // Force pass (simulation_forces.cpp, simulation_walls.cpp): one parallel
   // region; the *_rows members are worksharing loops run inside it.
   static constexpr int kWallBlock = 1024;  // fixed wall-resultant blocks: thread-count independent sums
@@ -264,6 +264,9 @@ class Simulation {
   long extra_searches_ = 0;
   std::vector<std::vector<int>> drift_moved_;  // kick_drift: fast particles per block
   bool drift_moved_ready_ = false;             // drift_moved_ is this step's
+  bool cref_test_used_ = false;    // the last wall-candidate test needed max |x - x_cref_|
+  bool drift_cref_ready_ = false;  // drift_cref_max_ is this step's max |x - x_cref_|, m
+  double drift_cref_max_ = 0;
   std::vector<int> index_of_id_;
   // Wall contacts: cfg_.wall_slots per particle, with per-slot results.
   std::vector<WallSlot> slots_;
