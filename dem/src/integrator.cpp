@@ -9,6 +9,7 @@ namespace biotill::dem {
 
 double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int threads,
                   detail::BlockClaims* claims) {
+  if (claims) return kick_drift(p, x_ref, dt, threads, *claims, MovedWatch{});
   const int n = int(p.size());
   const double h = 0.5 * dt;
   double maxd2 = 0;  // max is exact, so this reduction is thread-count independent
@@ -18,17 +19,6 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
     p.x[i] += dt * p.v[i];
     m2 = std::max(m2, norm2(p.x[i] - x_ref[i]));
   };
-  if (claims) {  // the force pass's contiguous per-thread ranges (detail/block_claims.hpp)
-    constexpr int kBlock = MovedWatch::kDriftBlock;
-    claims->reset((n + kBlock - 1) / kBlock, threads);
-#pragma omp parallel num_threads(threads) reduction(max : maxd2)
-    {
-      const int tid = omp_get_thread_num();
-      for (int b; (b = claims->next(tid)) >= 0;)
-        for (int i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) one(i, maxd2);
-    }
-    return std::sqrt(maxd2);
-  }
 // Dynamic chunks: per-particle work, so the schedule cannot change results,
 // and a slower core (shared virtual CPUs differ by up to 1.5x) takes fewer.
 #pragma omp parallel for schedule(dynamic, 2048) num_threads(threads) reduction(max : maxd2)
@@ -43,8 +33,8 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
   const double over2 = watch.over * watch.over;
   constexpr int kBlock = MovedWatch::kDriftBlock;
   const int nblocks = (n + kBlock - 1) / kBlock;
-  std::vector<std::vector<int>>& moved = *watch.blocks;
-  if (int(moved.size()) < nblocks) moved.resize(std::size_t(nblocks));
+  std::vector<std::vector<int>>* moved = watch.blocks;
+  if (moved && int(moved->size()) < nblocks) moved->resize(std::size_t(nblocks));
   double maxd2 = 0, maxc2 = 0;  // max is exact: thread-count independent
   const Vec3* xc = watch.x_cref ? watch.x_cref->data() : nullptr;
   claims.reset(nblocks, threads);
@@ -53,7 +43,7 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
     const int tid = omp_get_thread_num();
     for (int b; (b = claims.next(tid)) >= 0;) {
       std::vector<int> out;  // local while it grows (the headers in moved share cache lines)
-      out.swap(moved[std::size_t(b)]);
+      if (moved) out.swap((*moved)[std::size_t(b)]);
       out.clear();
       for (int i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
         p.v[i] += (h * p.inv_mass[i]) * p.f[i];
@@ -61,13 +51,14 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
         p.x[i] += dt * p.v[i];
         const double d2 = norm2(p.x[i] - x_ref[i]);
         maxd2 = std::max(maxd2, d2);
-        if (d2 > over2) out.push_back(i);
+        if (moved && d2 > over2) out.push_back(i);
         if (xc) maxc2 = std::max(maxc2, norm2(p.x[i] - xc[i]));
       }
-      out.swap(moved[std::size_t(b)]);
+      if (moved) out.swap((*moved)[std::size_t(b)]);
     }
   }
-  for (int b = nblocks; b < int(moved.size()); ++b) moved[std::size_t(b)].clear();
+  if (moved)
+    for (int b = nblocks; b < int(moved->size()); ++b) (*moved)[std::size_t(b)].clear();
   if (watch.max_cref) *watch.max_cref = std::sqrt(maxc2);
   return std::sqrt(maxd2);
 }

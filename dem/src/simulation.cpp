@@ -121,10 +121,10 @@ void Simulation::step() {
   // So does the wall candidates' exact test when the last step needed it.
   drift_moved_ready_ = cfg_.extra_pairs && bodies_.size() == 0 && skin_ > 0;
   drift_cref_ready_ = drift_moved_ready_ && cref_test_used_ && x_cref_.size() == p_.size();
-  MovedWatch watch{extra_fast_threshold(), &drift_moved_};
+  MovedWatch watch;
+  if (drift_moved_ready_) watch.over = extra_fast_threshold(), watch.blocks = &drift_moved_;
   if (drift_cref_ready_) watch.x_cref = &x_cref_, watch.max_cref = &drift_cref_max_;
-  double dmax = drift_moved_ready_ ? kick_drift(p_, x_ref_, cfg_.dt, cfg_.threads, drift_claims_, watch)
-                                   : kick_drift(p_, x_ref_, cfg_.dt, cfg_.threads, &drift_claims_);
+  double dmax = kick_drift(p_, x_ref_, cfg_.dt, cfg_.threads, drift_claims_, watch);
   if (bodies_.size() > 0) {
     bodies_.kick(cfg_.dt, cfg_.threads);
     dmax = std::max(dmax, bodies_.drift(p_, x_ref_, cfg_.dt, cfg_.threads));

@@ -19,7 +19,7 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
 /// by kick_drift on its way (the pass reads both positions anyway).
 struct MovedWatch {
   double over = 0;                          ///< m, threshold (strictly more)
-  std::vector<std::vector<int>>* blocks;    ///< per block of kDriftBlock, ascending
+  std::vector<std::vector<int>>* blocks = nullptr;  ///< per block of kDriftBlock, ascending (null: none)
   /// Optional second reference (same indexing): its largest displacement
   /// goes to *max_cref (m).
   const std::vector<Vec3>* x_cref = nullptr;
@@ -27,7 +27,7 @@ struct MovedWatch {
   static constexpr int kDriftBlock = 2048;  ///< particles per block
 };
 /// As kick_drift with claims; also fills watch.blocks (ascending index over
-/// the blocks in order, whatever the thread count).
+/// the blocks in order, whatever the thread count) and *watch.max_cref, where given.
 double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int threads,
                   detail::BlockClaims& claims, const MovedWatch& watch);
 /// v += dt/2 f/m, w += dt/2 t/I.
