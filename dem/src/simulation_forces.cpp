@@ -54,6 +54,7 @@ void Simulation::pair_rows() {
   const int* TP = nl_.t_pos.data();
   ContactHistory* H = nl_.hist.data();
   PairForce* PF = pair_force_.data();  // in transposed order: the reduction reads it contiguously
+  char* Live = pair_live_.data();      // kept for the batched loop (pair_live_)
   const char* BE = bonded_entry_.empty() ? nullptr : bonded_entry_.data();
   const int* Body = p_.body.data();
   const Vec3 g = cfg_.gravity;
@@ -91,6 +92,7 @@ void Simulation::pair_rows() {
       if (compute_contact_t<kN, kT, kC, kR>(table_.pair(ti, Type[j]), in, dt, h, o)) {
         ++touching;
         pf = {o.f, o.tj};
+        Live[k] = 1;
         fi += o.f;
         tqi += o.ti;
       } else {
@@ -127,6 +129,7 @@ void Simulation::pair_rows_batched() {
   const int* TP = nl_.t_pos.data();
   ContactHistory* H = nl_.hist.data();
   PairForce* PF = pair_force_.data();
+  char* Live = pair_live_.data();
   const char* BE = bonded_entry_.empty() ? nullptr : bonded_entry_.data();
   const int* Body = p_.body.data();
   const Vec3 g = cfg_.gravity;
@@ -165,6 +168,7 @@ void Simulation::pair_rows_batched() {
       h.shear.x = o[O::SX][l], h.shear.y = o[O::SY][l], h.shear.z = o[O::SZ][l];
       h.roll.x = o[O::MX][l], h.roll.y = o[O::MY][l], h.roll.z = o[O::MZ][l];
       h.plastic = 0;
+      Live[k] = 1;
       touching += long(o[O::TOUCH][l]);
     }
     nl = 0;
@@ -174,32 +178,73 @@ void Simulation::pair_rows_batched() {
   const int tid = omp_get_thread_num();
   for (int b; (b = pair_claims_.next(tid)) >= 0;) {
     const int i0 = b * kRows, i1 = std::min(n, i0 + kRows);
-    const int kend = off[i1];
+    const int k0 = off[i0], kend = off[i1];
+    if (int(s.cand_k.size()) < kend - k0) {
+      s.cand_k.resize(std::size_t(kend - k0));
+      s.cand_r.resize(std::size_t(kend - k0));
+      s.apart_k.resize(std::size_t(kend - k0));
+    }
+    int* ck = s.cand_k.data();
+    int* cr = s.cand_r.data();
+    int* ak = s.apart_k.data();
+    // 1. The reach test of every entry of the block, without a branch: about
+    // half the entries touch, in no order a predictor learns. Entries within
+    // reach go to ck/cr in entry order; those apart whose slot or history may
+    // be non-zero (Live) to ak, to be cleared. The rest were apart at the
+    // last pass already: their scattered slots and histories (a cache miss
+    // each, 10 % of a tillage step) stay untouched.
+    int nc = 0, na = 0;
     for (int i = i0; i < i1; ++i) {
-      const Vec3 xi = X[i], vi = V[i], wi = W[i];
-      const double ri = Rad[i], mi = Mass[i];
-      // Gravity (clump members: on the body), then i's entries in order.
-      acc_f[i - i0] = Body[i] < 0 ? mi * g : Vec3{};
-      acc_t[i - i0] = Vec3{};
+      const Vec3 xi = X[i];
+      const double ri = Rad[i];
       for (int k = off[i]; k < off[i + 1]; ++k) {
-        if (k + kPairPrefetch < kend) prefetch_entry(k + kPairPrefetch, J, TP, X, V, W, Rad, Mass, PF);
+        if (k + kPairPrefetch < kend) {
+          const int jp = J[k + kPairPrefetch];
+          __builtin_prefetch(&X[jp]);
+          __builtin_prefetch(&Rad[jp]);
+        }
         const int j = J[k];
-        const double rj = Rad[j];
-        const double reach = ri + rj + gap;
+        const double reach = ri + Rad[j] + gap;
         const Vec3 d = xi - X[j];
         const double r2 = norm2(d);
-        if (r2 >= reach * reach || r2 == 0.0 || (BE && BE[k])) {
-          PF[TP[k]] = PairForce{};
-          ContactHistory& h = H[k];
-          if (any_history(h)) h = ContactHistory{};  // §1.5 item 7: reset on separation
-          continue;
-        }
-        if (per_lane) in.set_consts(nl, table_.pair(Type[i], Type[j]));
-        in.set_pair(nl, d, ri, rj, mi, Mass[j], vi - V[j], wi, W[j], H[k]);
-        lane_k[nl] = k;
-        lane_r[nl++] = i - i0;
-        if (nl == L) flush();
+        // NaN distances count as within reach, as in the scalar loop (the
+        // health check reports them).
+        const int within = int(!(r2 >= reach * reach)) & int(r2 != 0.0) & int(!(BE && BE[k]));
+        ck[nc] = k;
+        cr[nc] = i - i0;
+        ak[na] = k;
+        nc += within;
+        na += (1 - within) & int(Live[k]);
       }
+    }
+    for (int a = 0; a < na; ++a) {
+      const int k = ak[a];
+      PF[TP[k]] = PairForce{};
+      H[k] = ContactHistory{};  // §1.5 item 7: reset on separation
+      Live[k] = 0;
+    }
+    // 2. Gravity (clump members: on the body), then the entries within reach
+    // in order, kPairLanes at a time.
+    for (int i = i0; i < i1; ++i) {
+      acc_f[i - i0] = Body[i] < 0 ? Mass[i] * g : Vec3{};
+      acc_t[i - i0] = Vec3{};
+    }
+    for (int c = 0; c < nc; ++c) {
+      if (c + kPairPrefetch < nc) {
+        const int kp = ck[c + kPairPrefetch], jp = J[kp];
+        __builtin_prefetch(&V[jp]);
+        __builtin_prefetch(&W[jp]);
+        __builtin_prefetch(&Mass[jp]);
+        __builtin_prefetch(&H[kp]);  // 56 B: may straddle two lines
+        __builtin_prefetch(reinterpret_cast<const char*>(&H[kp]) + sizeof(ContactHistory) - 1);
+        __builtin_prefetch(&PF[TP[kp]], 1);  // written in the flush
+      }
+      const int k = ck[c], i = i0 + cr[c], j = J[k];
+      if (per_lane) in.set_consts(nl, table_.pair(Type[i], Type[j]));
+      in.set_pair(nl, X[i] - X[j], Rad[i], Rad[j], Mass[i], Mass[j], V[i] - V[j], W[i], W[j], H[k]);
+      lane_k[nl] = k;
+      lane_r[nl++] = cr[c];
+      if (nl == L) flush();
     }
     if (nl > 0) flush();
     for (int i = i0; i < i1; ++i) {
@@ -310,6 +355,10 @@ void Simulation::compute_forces(bool final_kick) {
   wall_part_.resize(std::size_t(nb) * nw);  // every block's sums are stored by wall_rows
   if (int(pair_scratch_.size()) < cfg_.threads) pair_scratch_.resize(std::size_t(cfg_.threads));
   pair_contacts_ = 0;  // counted by the pair loops (integer sums: thread-count free)
+  if (pair_live_for_ != rebuilds_ || pair_live_.size() != nl_.num_pairs()) {
+    pair_live_.assign(nl_.num_pairs(), 1);
+    pair_live_for_ = rebuilds_;
+  }
   pair_claims_.reset((n + kPairRows - 1) / kPairRows, cfg_.threads);
   wall_claims_.reset(nb, cfg_.threads);
   reduce_claims_.reset((n + kReduceBlock - 1) / kReduceBlock, cfg_.threads);

@@ -232,8 +232,14 @@ class Simulation {
   struct PairScratch {  // per thread: one row block of pair_rows_batched
     detail::PairLanes in;
     detail::PairLanesOut out;
+    std::vector<int> cand_k, cand_r, apart_k;  // the block's entries within reach (and row) / apart
   };
   std::vector<PairScratch> pair_scratch_;
+  // Per entry: 0 = its pair-buffer slot and history are known zero (it was
+  // apart at the last force pass), so the batched loop need not touch them.
+  // Set to 1 (unknown) for every entry after a rebuild or a checkpoint load.
+  std::vector<char> pair_live_;
+  long pair_live_for_ = -1;  // rebuilds_ when pair_live_ was set (-1: never)
   static constexpr int kPairRows = 64;  // rows per block of pair_rows_batched
   detail::BlockClaims pair_claims_;     // its blocks' distribution over the threads
   static constexpr int kReduceBlock = 1024;  // particles per block of reduce_rows
