@@ -93,6 +93,8 @@ class Driver {
     }
     const auto t0 = std::chrono::steady_clock::now();
     auto last_report = t0;
+    loop_end_ = t0;
+    bool loop_timed = false;
     const double n = double(sim_.particles().size());
     auto rate = [&](std::chrono::steady_clock::time_point now) {
       const double wall = std::chrono::duration<double>(now - t0).count();
@@ -127,6 +129,10 @@ class Driver {
           ++rows_;
         }
         if (k_vtk_ > 0 && (st % k_vtk_ == 0 || last)) snapshot();
+        if (last) {  // the time loop ends here: the end-of-run checkpoint is not part of it
+          loop_end_ = std::chrono::steady_clock::now();
+          loop_timed = true;
+        }
         if ((k_ck_ > 0 && st % k_ck_ == 0) || last) checkpoint();
         const auto now = std::chrono::steady_clock::now();
         if (std::chrono::duration<double>(now - last_report).count() >= o_.progress_interval_s) {
@@ -137,11 +143,13 @@ class Driver {
     } catch (const NumericalError& e) {
       try {  // best effort: the NumericalError is what the caller must see
         if (ts_.is_open()) ts_.flush();
+        loop_end_ = std::chrono::steady_clock::now();
         write_summary(s, "diverged", e.what(), t0);
       } catch (const std::exception&) {
       }
       throw;
     }
+    if (!loop_timed) loop_end_ = std::chrono::steady_clock::now();
     if (ts_.is_open()) {
       ts_.flush();
       if (!ts_) throw IoError(fmt::format("writing '{}' failed (disk full?)", (dir_ / "timeseries.csv").string()));
@@ -155,7 +163,8 @@ class Driver {
     s.completed = s.end_step >= total_;
     s.end_time_s = sim_.time();
     s.wall_s = std::chrono::duration<double>(now - t0).count();
-    s.particle_steps_per_s = rate(now);
+    s.loop_s = std::chrono::duration<double>(loop_end_ - t0).count();
+    s.particle_steps_per_s = rate(loop_end_);
     s.checkpoints = checkpoints_;
     s.snapshots = snapshots_written_;
     s.timeseries_rows = rows_;
@@ -386,6 +395,7 @@ class Driver {
   void write_summary(const RunSummary& s, const char* status, const std::string& error,
                      std::chrono::steady_clock::time_point t0) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double loop = std::chrono::duration<double>(loop_end_ - t0).count();
     const double n = double(sim_.particles().size());
     json j = {{"engine", "bundled"},
               {"status", status},
@@ -402,7 +412,8 @@ class Driver {
               {"neighbour_rebuilds", sim_.num_rebuilds()},
               {"kinetic_energy_J", sim_.kinetic_energy()},
               {"wall_s", wall},
-              {"particle_steps_per_s", wall > 0 ? n * double(sim_.steps_done() - s.start_step) / wall : 0.0},
+              {"loop_s", loop},
+              {"particle_steps_per_s", loop > 0 ? n * double(sim_.steps_done() - s.start_step) / loop : 0.0},
               {"checkpoint", ck_file_},
               {"checkpoints_written", checkpoints_},
               {"snapshots_written", snapshots_written_},
@@ -461,6 +472,7 @@ class Driver {
   std::ofstream ts_;
   std::vector<Snap> snaps_;
   std::string ck_file_;
+  std::chrono::steady_clock::time_point loop_end_;  // end of the time loop (RunSummary::loop_s)
   std::uintmax_t ts_bytes_ = 0;
   long rows_before_ = 0;
   int rows_ = 0, checkpoints_ = 0, snapshots_written_ = 0;

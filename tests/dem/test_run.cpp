@@ -90,6 +90,27 @@ TEST(DemRun, ResumeAfterKillMatchesUninterruptedRun) {
   fs::remove_all(db);
 }
 
+// particle-steps/s is over the time loop (loop_s: steps and their in-loop
+// outputs), as LIGGGHTS' "Loop time"; wall_s also holds the end-of-run
+// checkpoint and particles.csv.
+TEST(DemRun, RateIsOverTheTimeLoopWithoutTheEndOfRunFiles) {
+  const fs::path d = fresh_dir("loop_time");
+  auto a = cohesive_bed(1);
+  RunOptions o = bed_options(d, a->dt());
+  o.particles_csv = true;
+  const RunSummary s = run_simulation(*a, o);
+  ASSERT_TRUE(s.completed);
+  EXPECT_GT(s.loop_s, 0.0);
+  EXPECT_LT(s.loop_s, s.wall_s);
+  const double n = double(a->particles().size());
+  EXPECT_NEAR(s.particle_steps_per_s, n * 300 / s.loop_s, 1e-9 * s.particle_steps_per_s);
+  const auto j = nlohmann::json::parse(slurp(d / "summary.json"));
+  EXPECT_NEAR(j.at("loop_s").get<double>(), s.loop_s, 1e-12);
+  EXPECT_NEAR(j.at("particle_steps_per_s").get<double>(), n * 300 / s.loop_s, 1e-9 * s.particle_steps_per_s);
+  EXPECT_GE(j.at("wall_s").get<double>(), j.at("loop_s").get<double>());
+  fs::remove_all(d);
+}
+
 TEST(DemRun, TimeseriesColumnsAndValues) {
   const fs::path d = fresh_dir("columns");
   auto sim = cohesive_bed(1, 4);

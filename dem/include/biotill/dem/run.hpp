@@ -50,8 +50,12 @@ struct RunSummary {
   long end_step = 0;      ///< step count when it returned
   long total_steps = 0;   ///< step count of the end time
   double end_time_s = 0;  ///< s
-  double wall_s = 0;
-  double particle_steps_per_s = 0;
+  double wall_s = 0;  ///< s, the whole call (resume, outputs at the end included)
+  /// s, the time loop: the steps and the outputs due within them (rows,
+  /// snapshots, interval checkpoints), without the end-of-run checkpoint and
+  /// files (as LIGGGHTS' "Loop time" leaves out what follows its run).
+  double loop_s = 0;
+  double particle_steps_per_s = 0;  ///< particles x steps of this call / loop_s
   bool completed = false;  ///< reached the end time (false: stopped by max_steps)
   bool resumed = false;
   int checkpoints = 0, snapshots = 0, timeseries_rows = 0;  ///< written by this call
