@@ -24,14 +24,14 @@ constexpr int kPairPrefetch = 8;
 // stalls perf annotate showed in the reach test; 12 % of a blade step).
 template <class PF>
 inline void prefetch_entry(int k, const int* J, const int* TP, const Vec3* X, const Vec3* V, const Vec3* W,
-                           const double* Rad, const double* Mass, PF* P) {
+                           const double* Rad, const double* Mass, PF* P, bool slot = true) {
   const int j = J[k];
   __builtin_prefetch(&X[j]);
   __builtin_prefetch(&V[j]);
   __builtin_prefetch(&W[j]);
   __builtin_prefetch(&Rad[j]);
   __builtin_prefetch(&Mass[j]);
-  __builtin_prefetch(&P[TP[k]], 1);  // written in the flush
+  if (slot) __builtin_prefetch(&P[TP[k]], 1);  // written in the flush
 }
 }  // namespace
 
@@ -168,7 +168,7 @@ void Simulation::pair_rows_batched() {
       h.shear.x = o[O::SX][l], h.shear.y = o[O::SY][l], h.shear.z = o[O::SZ][l];
       h.roll.x = o[O::MX][l], h.roll.y = o[O::MY][l], h.roll.z = o[O::MZ][l];
       h.plastic = 0;
-      Live[k] = 1;
+      if (!Live[k]) Live[k] = 1;  // (a store only when it changes: the line stays clean)
       touching += long(o[O::TOUCH][l]);
     }
     nl = 0;
@@ -179,73 +179,119 @@ void Simulation::pair_rows_batched() {
   for (int b; (b = pair_claims_.next(tid)) >= 0;) {
     const int i0 = b * kRows, i1 = std::min(n, i0 + kRows);
     const int k0 = off[i0], kend = off[i1];
-    if (int(s.cand_k.size()) < kend - k0) {
-      s.cand_k.resize(std::size_t(kend - k0));
-      s.cand_r.resize(std::size_t(kend - k0));
-      s.apart_k.resize(std::size_t(kend - k0));
-    }
-    int* ck = s.cand_k.data();
-    int* cr = s.cand_r.data();
-    int* ak = s.apart_k.data();
-    // 1. The reach test of every entry of the block, without a branch: about
-    // half the entries touch, in no order a predictor learns. Entries within
-    // reach go to ck/cr in entry order; those apart whose slot or history may
-    // be non-zero (Live) to ak, to be cleared. The rest were apart at the
-    // last pass already: their scattered slots and histories (a cache miss
-    // each, 10 % of a tillage step) stay untouched.
-    int nc = 0, na = 0;
-    for (int i = i0; i < i1; ++i) {
-      const Vec3 xi = X[i];
-      const double ri = Rad[i];
-      for (int k = off[i]; k < off[i + 1]; ++k) {
-        if (k + kPairPrefetch < kend) {
-          const int jp = J[k + kPairPrefetch];
-          __builtin_prefetch(&X[jp]);
-          __builtin_prefetch(&Rad[jp]);
+    // Two forms of the same loop, bitwise alike (the same lanes in the same
+    // order): where most entries touch (a dense or lattice bed) the reach
+    // branch predicts well and one pass is cheapest; where about half touch
+    // (a poured bed) a branch-free compaction pass first is 13 % faster.
+    // The form follows the block's share within reach at the last pass.
+    unsigned char& sparse = pair_block_sparse_[std::size_t(b)];
+    int within_here = 0;
+    if (sparse) {
+      if (int(s.cand_k.size()) < kend - k0) {
+        s.cand_k.resize(std::size_t(kend - k0));
+        s.cand_r.resize(std::size_t(kend - k0));
+        s.apart_k.resize(std::size_t(kend - k0));
+      }
+      int* ck = s.cand_k.data();
+      int* cr = s.cand_r.data();
+      int* ak = s.apart_k.data();
+      // 1. The reach test of every entry of the block, without a branch: about
+      // half the entries touch, in no order a predictor learns. Entries within
+      // reach go to ck/cr in entry order; those apart whose slot or history may
+      // be non-zero (Live) to ak, to be cleared. The rest were apart at the
+      // last pass already: their scattered slots and histories (a cache miss
+      // each, 10 % of a tillage step) stay untouched.
+      int nc = 0, na = 0;
+      for (int i = i0; i < i1; ++i) {
+        const Vec3 xi = X[i];
+        const double ri = Rad[i];
+        for (int k = off[i]; k < off[i + 1]; ++k) {
+          if (k + kPairPrefetch < kend) {
+            const int jp = J[k + kPairPrefetch];
+            __builtin_prefetch(&X[jp]);
+            __builtin_prefetch(&Rad[jp]);
+          }
+          const int j = J[k];
+          const double reach = ri + Rad[j] + gap;
+          const Vec3 d = xi - X[j];
+          const double r2 = norm2(d);
+          // NaN distances count as within reach, as in the scalar loop (the
+          // health check reports them).
+          const int within = int(!(r2 >= reach * reach)) & int(r2 != 0.0) & int(!(BE && BE[k]));
+          ck[nc] = k;
+          cr[nc] = i - i0;
+          ak[na] = k;
+          nc += within;
+          na += (1 - within) & int(Live[k]);
         }
-        const int j = J[k];
-        const double reach = ri + Rad[j] + gap;
-        const Vec3 d = xi - X[j];
-        const double r2 = norm2(d);
-        // NaN distances count as within reach, as in the scalar loop (the
-        // health check reports them).
-        const int within = int(!(r2 >= reach * reach)) & int(r2 != 0.0) & int(!(BE && BE[k]));
-        ck[nc] = k;
-        cr[nc] = i - i0;
-        ak[na] = k;
-        nc += within;
-        na += (1 - within) & int(Live[k]);
+      }
+      for (int a = 0; a < na; ++a) {
+        const int k = ak[a];
+        PF[TP[k]] = PairForce{};
+        H[k] = ContactHistory{};  // §1.5 item 7: reset on separation
+        Live[k] = 0;
+      }
+      // 2. Gravity (clump members: on the body), then the entries within reach
+      // in order, kPairLanes at a time.
+      for (int i = i0; i < i1; ++i) {
+        acc_f[i - i0] = Body[i] < 0 ? Mass[i] * g : Vec3{};
+        acc_t[i - i0] = Vec3{};
+      }
+      for (int c = 0; c < nc; ++c) {
+        if (c + kPairPrefetch < nc) {
+          const int kp = ck[c + kPairPrefetch], jp = J[kp];
+          __builtin_prefetch(&V[jp]);
+          __builtin_prefetch(&W[jp]);
+          __builtin_prefetch(&Mass[jp]);
+          __builtin_prefetch(&H[kp]);  // 56 B: may straddle two lines
+          __builtin_prefetch(reinterpret_cast<const char*>(&H[kp]) + sizeof(ContactHistory) - 1);
+          __builtin_prefetch(&PF[TP[kp]], 1);  // written in the flush
+        }
+        const int k = ck[c], i = i0 + cr[c], j = J[k];
+        if (per_lane) in.set_consts(nl, table_.pair(Type[i], Type[j]));
+        in.set_pair(nl, X[i] - X[j], Rad[i], Rad[j], Mass[i], Mass[j], V[i] - V[j], W[i], W[j], H[k]);
+        lane_k[nl] = k;
+        lane_r[nl++] = cr[c];
+        if (nl == L) flush();
+      }
+      within_here = nc;
+    } else {
+      for (int i = i0; i < i1; ++i) {
+        const Vec3 xi = X[i], vi = V[i], wi = W[i];
+        const double ri = Rad[i], mi = Mass[i];
+        // Gravity (clump members: on the body), then i's entries in order.
+        acc_f[i - i0] = Body[i] < 0 ? mi * g : Vec3{};
+        acc_t[i - i0] = Vec3{};
+        for (int k = off[i]; k < off[i + 1]; ++k) {
+          // The slot of an entry apart at the last pass is likely left alone.
+          if (k + kPairPrefetch < kend)
+            prefetch_entry(k + kPairPrefetch, J, TP, X, V, W, Rad, Mass, PF, Live[k + kPairPrefetch] != 0);
+          const int j = J[k];
+          const double rj = Rad[j];
+          const double reach = ri + rj + gap;
+          const Vec3 d = xi - X[j];
+          const double r2 = norm2(d);
+          if (r2 >= reach * reach || r2 == 0.0 || (BE && BE[k])) {
+            // Apart: clear the slot and history (§1.5 item 7: reset on
+            // separation) unless the last pass found the entry apart too; then
+            // both are zero already and their lines stay untouched (pair_live_).
+            if (Live[k]) {
+              PF[TP[k]] = PairForce{};
+              H[k] = ContactHistory{};
+              Live[k] = 0;
+            }
+            continue;
+          }
+          if (per_lane) in.set_consts(nl, table_.pair(Type[i], Type[j]));
+          in.set_pair(nl, d, ri, rj, mi, Mass[j], vi - V[j], wi, W[j], H[k]);
+          lane_k[nl] = k;
+          lane_r[nl++] = i - i0;
+          ++within_here;
+          if (nl == L) flush();
+        }
       }
     }
-    for (int a = 0; a < na; ++a) {
-      const int k = ak[a];
-      PF[TP[k]] = PairForce{};
-      H[k] = ContactHistory{};  // §1.5 item 7: reset on separation
-      Live[k] = 0;
-    }
-    // 2. Gravity (clump members: on the body), then the entries within reach
-    // in order, kPairLanes at a time.
-    for (int i = i0; i < i1; ++i) {
-      acc_f[i - i0] = Body[i] < 0 ? Mass[i] * g : Vec3{};
-      acc_t[i - i0] = Vec3{};
-    }
-    for (int c = 0; c < nc; ++c) {
-      if (c + kPairPrefetch < nc) {
-        const int kp = ck[c + kPairPrefetch], jp = J[kp];
-        __builtin_prefetch(&V[jp]);
-        __builtin_prefetch(&W[jp]);
-        __builtin_prefetch(&Mass[jp]);
-        __builtin_prefetch(&H[kp]);  // 56 B: may straddle two lines
-        __builtin_prefetch(reinterpret_cast<const char*>(&H[kp]) + sizeof(ContactHistory) - 1);
-        __builtin_prefetch(&PF[TP[kp]], 1);  // written in the flush
-      }
-      const int k = ck[c], i = i0 + cr[c], j = J[k];
-      if (per_lane) in.set_consts(nl, table_.pair(Type[i], Type[j]));
-      in.set_pair(nl, X[i] - X[j], Rad[i], Rad[j], Mass[i], Mass[j], V[i] - V[j], W[i], W[j], H[k]);
-      lane_k[nl] = k;
-      lane_r[nl++] = cr[c];
-      if (nl == L) flush();
-    }
+    sparse = 4 * within_here < 3 * (kend - k0);  // under 75 % within reach
     if (nl > 0) flush();
     for (int i = i0; i < i1; ++i) {
       p_.f[i] = acc_f[i - i0];
@@ -360,6 +406,7 @@ void Simulation::compute_forces(bool final_kick) {
     pair_live_for_ = rebuilds_;
   }
   pair_claims_.reset((n + kPairRows - 1) / kPairRows, cfg_.threads);
+  pair_block_sparse_.resize(std::size_t((n + kPairRows - 1) / kPairRows), 1);
   wall_claims_.reset(nb, cfg_.threads);
   reduce_claims_.reset((n + kReduceBlock - 1) / kReduceBlock, cfg_.threads);
   if (extra_flag_.size() != std::size_t(n)) {

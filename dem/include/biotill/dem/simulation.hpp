@@ -239,7 +239,8 @@ class Simulation {
   // apart at the last force pass), so the batched loop need not touch them.
   // Set to 1 (unknown) for every entry after a rebuild or a checkpoint load.
   std::vector<char> pair_live_;
-  long pair_live_for_ = -1;  // rebuilds_ when pair_live_ was set (-1: never)
+  long pair_live_for_ = -1;
+  std::vector<unsigned char> pair_block_sparse_;  // per row block: < 75 % within reach at the last pass  // rebuilds_ when pair_live_ was set (-1: never)
   static constexpr int kPairRows = 64;  // rows per block of pair_rows_batched
   detail::BlockClaims pair_claims_;     // its blocks' distribution over the threads
   static constexpr int kReduceBlock = 1024;  // particles per block of reduce_rows
