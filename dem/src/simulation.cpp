@@ -218,7 +218,8 @@ std::size_t Simulation::memory_bytes() const {
          index_of_id_.size() * sizeof(int) + cand_.size() * sizeof(std::int64_t) + bodies_.bytes() +
          (extra_.capacity() + extra_next_.capacity()) * sizeof(NeighborList::ExtraPair) +
          (extra_f_.size() + extra_t_.size()) * sizeof(Vec3) + extra_flag_.size() + fast_flag_.size() +
-         tracked_.capacity() * sizeof(int) + track_flag_.size() + track_ref_.size() * sizeof(Vec3);
+         tracked_.capacity() * sizeof(int) + track_flag_.size() + track_ref_.size() * sizeof(Vec3) +
+         pair_live_.size() + pair_block_sparse_.size();
 }
 
 }  // namespace biotill::dem

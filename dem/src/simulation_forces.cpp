@@ -33,6 +33,39 @@ inline void prefetch_entry(int k, const int* J, const int* TP, const Vec3* X, co
   __builtin_prefetch(&Mass[j]);
   if (slot) __builtin_prefetch(&P[TP[k]], 1);  // written in the flush
 }
+
+// The reach test of row block [i0, i1) of pair_rows_batched without a
+// branch: about half the entries of a poured bed touch, in no order a
+// predictor learns. Entries within reach go to ck (entry) / cr (row - i0)
+// in entry order; those apart whose slot or history may be non-zero (Live)
+// to ak, to be cleared. The rest were apart at the last pass already: their
+// scattered slots and histories (a cache miss each) stay untouched.
+inline void compact_reach(int i0, int i1, const int* off, const int* J, const Vec3* X, const double* Rad, double gap,
+                          const char* BE, const char* Live, int* ck, int* cr, int* ak, int& nc, int& na) {
+  const int kend = off[i1];
+  for (int i = i0; i < i1; ++i) {
+    const Vec3 xi = X[i];
+    const double ri = Rad[i];
+    for (int k = off[i]; k < off[i + 1]; ++k) {
+      if (k + kPairPrefetch < kend) {
+        const int jp = J[k + kPairPrefetch];
+        __builtin_prefetch(&X[jp]);
+        __builtin_prefetch(&Rad[jp]);
+      }
+      const int j = J[k];
+      const double reach = ri + Rad[j] + gap;
+      const double r2 = norm2(xi - X[j]);
+      // The scalar test's verdict (r2 >= reach^2, r2 == 0 or bonded: apart),
+      // so NaN distances count as within reach (the health check reports them).
+      const int within = int(!(r2 >= reach * reach)) & int(r2 != 0.0) & int(!(BE && BE[k]));
+      ck[nc] = k;
+      cr[nc] = i - i0;
+      ak[na] = k;
+      nc += within;
+      na += (1 - within) & int(Live[k]);
+    }
+  }
+}
 }  // namespace
 
 // Worksharing loop (inside the force pass's parallel region, no barrier at
@@ -186,6 +219,11 @@ void Simulation::pair_rows_batched() {
     // The form follows the block's share within reach at the last pass.
     unsigned char& sparse = pair_block_sparse_[std::size_t(b)];
     int within_here = 0;
+    // Gravity (clump members: on the body) first, then each row's entries in order.
+    for (int i = i0; i < i1; ++i) {
+      acc_f[i - i0] = Body[i] < 0 ? Mass[i] * g : Vec3{};
+      acc_t[i - i0] = Vec3{};
+    }
     if (sparse) {
       if (int(s.cand_k.size()) < kend - k0) {
         s.cand_k.resize(std::size_t(kend - k0));
@@ -195,48 +233,16 @@ void Simulation::pair_rows_batched() {
       int* ck = s.cand_k.data();
       int* cr = s.cand_r.data();
       int* ak = s.apart_k.data();
-      // 1. The reach test of every entry of the block, without a branch: about
-      // half the entries touch, in no order a predictor learns. Entries within
-      // reach go to ck/cr in entry order; those apart whose slot or history may
-      // be non-zero (Live) to ak, to be cleared. The rest were apart at the
-      // last pass already: their scattered slots and histories (a cache miss
-      // each, 10 % of a tillage step) stay untouched.
+      // 1. Which entries are within reach (ck, cr), which apart need clearing (ak).
       int nc = 0, na = 0;
-      for (int i = i0; i < i1; ++i) {
-        const Vec3 xi = X[i];
-        const double ri = Rad[i];
-        for (int k = off[i]; k < off[i + 1]; ++k) {
-          if (k + kPairPrefetch < kend) {
-            const int jp = J[k + kPairPrefetch];
-            __builtin_prefetch(&X[jp]);
-            __builtin_prefetch(&Rad[jp]);
-          }
-          const int j = J[k];
-          const double reach = ri + Rad[j] + gap;
-          const Vec3 d = xi - X[j];
-          const double r2 = norm2(d);
-          // NaN distances count as within reach, as in the scalar loop (the
-          // health check reports them).
-          const int within = int(!(r2 >= reach * reach)) & int(r2 != 0.0) & int(!(BE && BE[k]));
-          ck[nc] = k;
-          cr[nc] = i - i0;
-          ak[na] = k;
-          nc += within;
-          na += (1 - within) & int(Live[k]);
-        }
-      }
+      compact_reach(i0, i1, off, J, X, Rad, gap, BE, Live, ck, cr, ak, nc, na);
       for (int a = 0; a < na; ++a) {
         const int k = ak[a];
         PF[TP[k]] = PairForce{};
         H[k] = ContactHistory{};  // §1.5 item 7: reset on separation
         Live[k] = 0;
       }
-      // 2. Gravity (clump members: on the body), then the entries within reach
-      // in order, kPairLanes at a time.
-      for (int i = i0; i < i1; ++i) {
-        acc_f[i - i0] = Body[i] < 0 ? Mass[i] * g : Vec3{};
-        acc_t[i - i0] = Vec3{};
-      }
+      // 2. The entries within reach in order, kPairLanes at a time.
       for (int c = 0; c < nc; ++c) {
         if (c + kPairPrefetch < nc) {
           const int kp = ck[c + kPairPrefetch], jp = J[kp];
@@ -259,9 +265,6 @@ void Simulation::pair_rows_batched() {
       for (int i = i0; i < i1; ++i) {
         const Vec3 xi = X[i], vi = V[i], wi = W[i];
         const double ri = Rad[i], mi = Mass[i];
-        // Gravity (clump members: on the body), then i's entries in order.
-        acc_f[i - i0] = Body[i] < 0 ? mi * g : Vec3{};
-        acc_t[i - i0] = Vec3{};
         for (int k = off[i]; k < off[i + 1]; ++k) {
           // The slot of an entry apart at the last pass is likely left alone.
           if (k + kPairPrefetch < kend)
