@@ -199,14 +199,12 @@ double Simulation::potential_energy() const {
 
 std::size_t Simulation::num_contacts() const {
   std::size_t c = 0;
-  if (pair_contacts_ >= 0)
+  if (pair_contacts_ >= 0) {
     c = std::size_t(pair_contacts_);
-  else
-    for (std::size_t k = 0; k < pair_force_.size(); ++k)
-      if (norm2(pair_force_[nl_.t_pos[k]].f) != 0 || any_history(nl_.hist[k])) ++c;
-  if (pair_contacts_ < 0)
-    for (const auto& x : extra_)
-      if (any_history(x.h)) ++c;
+  } else {  // no force pass yet (nor a count from a checkpoint): the histories say who touched
+    for (const auto& h : nl_.hist) c += any_history(h);
+    for (const auto& x : extra_) c += any_history(x.h);
+  }
   for (int s : slot_count_) c += std::size_t(s);
   return c;
 }
@@ -219,7 +217,8 @@ std::size_t Simulation::memory_bytes() const {
          (extra_.capacity() + extra_next_.capacity()) * sizeof(NeighborList::ExtraPair) +
          (extra_f_.size() + extra_t_.size()) * sizeof(Vec3) + extra_flag_.size() + fast_flag_.size() +
          tracked_.capacity() * sizeof(int) + track_flag_.size() + track_ref_.size() * sizeof(Vec3) +
-         pair_live_.size() + pair_block_sparse_.size();
+         pair_live_.size() + pair_block_sparse_.size() +
+         (cross_slot_.size() + cross_off_.size() + cross_num_.size()) * sizeof(int);
 }
 
 }  // namespace biotill::dem

@@ -19,7 +19,7 @@ namespace {
 // load from L3, near enough to stay within the row block.
 constexpr int kPairPrefetch = 8;
 
-// The j-side data of entry k and its pair-buffer slot, prefetched: j is
+// The j-side data of entry k and its pair-buffer slot (TP[k], if any), prefetched: j is
 // scattered over the Morton order and its lines are mostly outside L2 (the
 // stalls perf annotate showed in the reach test; 12 % of a blade step).
 template <class PF>
@@ -31,7 +31,7 @@ inline void prefetch_entry(int k, const int* J, const int* TP, const Vec3* X, co
   __builtin_prefetch(&W[j]);
   __builtin_prefetch(&Rad[j]);
   __builtin_prefetch(&Mass[j]);
-  if (slot) __builtin_prefetch(&P[TP[k]], 1);  // written in the flush
+  if (slot && TP[k] >= 0) __builtin_prefetch(&P[TP[k]], 1);  // written in the flush (cross entries)
 }
 
 // The reach test of row block [i0, i1) of pair_rows_batched without a
@@ -69,10 +69,12 @@ inline void compact_reach(int i0, int i1, const int* off, const int* J, const Ve
 }  // namespace
 
 // Worksharing loop (inside the force pass's parallel region, no barrier at
-// the end): gravity and i's own entries per particle i, j-side results of
-// each entry into the pair buffer.
+// the end) over blocks of kPairRows rows: per block, gravity, then each
+// entry in order, its i side and (j in the block) its j side added to the
+// block's row sums; a cross entry's j side goes to its pair-buffer slot.
 template <int kN, int kT, int kC, int kR>
 void Simulation::pair_rows() {
+  constexpr int kRows = kPairRows;
   const int n = int(p_.size());
   const double dt = cfg_.dt;
   const double gap = gap_;
@@ -84,57 +86,66 @@ void Simulation::pair_rows() {
   const int* Type = p_.type.data();
   const int* off = nl_.offset.data();
   const int* J = nl_.j.data();
-  const int* TP = nl_.t_pos.data();
+  const int* XS = cross_slot_.data();
   ContactHistory* H = nl_.hist.data();
-  PairForce* PF = pair_force_.data();  // in transposed order: the reduction reads it contiguously
+  PairForce* PF = pair_force_.data();  // cross entries, transposed order: the reduction reads it contiguously
   char* Live = pair_live_.data();      // kept for the batched loop (pair_live_)
   const char* BE = bonded_entry_.empty() ? nullptr : bonded_entry_.data();
   const int* Body = p_.body.data();
   const Vec3 g = cfg_.gravity;
+  Vec3 acc_f[kRows], acc_t[kRows];
   long touching = 0;
   // Blocks of rows claimed as in pair_rows_batched (no barrier at the end).
   const int tid = omp_get_thread_num();
-  for (int b; (b = pair_claims_.next(tid)) >= 0;)
-  for (int i = b * kPairRows, kend = off[std::min(n, (b + 1) * kPairRows)]; i < std::min(n, (b + 1) * kPairRows); ++i) {
-    const Vec3 xi = X[i], vi = Vv[i], wi = W[i];
-    const double ri = Rad[i], mi = Mass[i];
-    const int ti = Type[i];
-    // Gravity plus i's own entries, summed here in entry order (the order
-    // of the final reduction, which continues from p_.f / p_.t), so only
-    // the j-side results go through the pair buffer.
+  for (int b; (b = pair_claims_.next(tid)) >= 0;) {
+    const int i0 = b * kRows, i1 = std::min(n, i0 + kRows), kend = off[i1];
     // Clump members: gravity acts on the body (at its centre of mass).
-    Vec3 fi = Body[i] < 0 ? mi * g : Vec3{}, tqi{};
-    for (int k = off[i]; k < off[i + 1]; ++k) {
-      if (k + kPairPrefetch < kend) prefetch_entry(k + kPairPrefetch, J, TP, X, Vv, W, Rad, Mass, PF);
-      const int j = J[k];
-      const Vec3 d = xi - X[j];
-      const double rj = Rad[j];
-      const double rsum = ri + rj;
-      const double r2 = norm2(d);
-      ContactHistory& h = H[k];
-      PairForce& pf = PF[TP[k]];
-      const double reach = rsum + gap;
-      if (r2 >= reach * reach || r2 == 0.0 || (BE && BE[k])) {
-        pf = PairForce{};
-        if (any_history(h)) h = ContactHistory{};  // §1.5 item 7: reset on separation
-        continue;
-      }
-      const double r = std::sqrt(r2);
-      ContactInput in{(1.0 / r) * d, rsum - r, r, ri, rj, mi, Mass[j], vi - Vv[j], wi, W[j]};
-      ContactOutput o;
-      if (compute_contact_t<kN, kT, kC, kR>(table_.pair(ti, Type[j]), in, dt, h, o)) {
-        ++touching;
-        pf = {o.f, o.tj};
-        Live[k] = 1;
-        fi += o.f;
-        tqi += o.ti;
-      } else {
-        pf = PairForce{};
-        if (any_history(h)) h = ContactHistory{};
+    for (int i = i0; i < i1; ++i) {
+      acc_f[i - i0] = Body[i] < 0 ? Mass[i] * g : Vec3{};
+      acc_t[i - i0] = Vec3{};
+    }
+    for (int i = i0; i < i1; ++i) {
+      const Vec3 xi = X[i], vi = Vv[i], wi = W[i];
+      const double ri = Rad[i], mi = Mass[i];
+      const int ti = Type[i];
+      for (int k = off[i]; k < off[i + 1]; ++k) {
+        if (k + kPairPrefetch < kend) prefetch_entry(k + kPairPrefetch, J, XS, X, Vv, W, Rad, Mass, PF);
+        const int j = J[k];
+        const Vec3 d = xi - X[j];
+        const double rj = Rad[j];
+        const double rsum = ri + rj;
+        const double r2 = norm2(d);
+        ContactHistory& h = H[k];
+        const double reach = rsum + gap;
+        if (r2 >= reach * reach || r2 == 0.0 || (BE && BE[k])) {
+          if (XS[k] >= 0) PF[XS[k]] = PairForce{};
+          if (any_history(h)) h = ContactHistory{};  // §1.5 item 7: reset on separation
+          continue;
+        }
+        const double r = std::sqrt(r2);
+        ContactInput in{(1.0 / r) * d, rsum - r, r, ri, rj, mi, Mass[j], vi - Vv[j], wi, W[j]};
+        ContactOutput o;
+        if (compute_contact_t<kN, kT, kC, kR>(table_.pair(ti, Type[j]), in, dt, h, o)) {
+          ++touching;
+          Live[k] = 1;
+          acc_f[i - i0] += o.f;
+          acc_t[i - i0] += o.ti;
+          if (XS[k] >= 0) {
+            PF[XS[k]] = {o.f, o.tj};
+          } else {
+            acc_f[j - i0] -= o.f;
+            acc_t[j - i0] += o.tj;
+          }
+        } else {
+          if (XS[k] >= 0) PF[XS[k]] = PairForce{};
+          if (any_history(h)) h = ContactHistory{};
+        }
       }
     }
-    p_.f[i] = fi;
-    p_.t[i] = tqi;
+    for (int i = i0; i < i1; ++i) {
+      p_.f[i] = acc_f[i - i0];
+      p_.t[i] = acc_t[i - i0];
+    }
   }
 #pragma omp atomic
   pair_contacts_ += touching;
@@ -159,7 +170,7 @@ void Simulation::pair_rows_batched() {
   const int* Type = p_.type.data();
   const int* off = nl_.offset.data();
   const int* J = nl_.j.data();
-  const int* TP = nl_.t_pos.data();
+  const int* XS = cross_slot_.data();
   ContactHistory* H = nl_.hist.data();
   PairForce* PF = pair_force_.data();
   char* Live = pair_live_.data();
@@ -171,6 +182,8 @@ void Simulation::pair_rows_batched() {
   for (int t = 0; t < table_.num_types(); ++t)
     if (type_used_.empty() || type_used_[std::size_t(t)]) single = t, ++nused;
   const bool per_lane = nused != 1;
+  // Gather indices are 32-bit: 3 n and 7 entries must fit.
+  const bool gather_ok = 3.0 * n < 2e9 && 7.0 * double(nl_.num_pairs()) < 2e9;
   PairScratch& s = pair_scratch_[omp_get_thread_num()];
   detail::PairLanes& in = s.in;
   detail::PairLanesOut& out = s.out;
@@ -178,7 +191,7 @@ void Simulation::pair_rows_batched() {
     for (int l = 0; l < L; ++l) in.set_consts(l, table_.pair(single, single));
   int lane_k[L], lane_r[L];  // entry and row (within the block) of each lane
   Vec3 acc_f[kRows], acc_t[kRows];  // i's side per row of the block
-  int nl = 0;
+  int nl = 0, blk_i0 = 0;  // blk_i0: first row of the block being filled
   long touching = 0;
   auto flush = [&] {
     if (nl < L) in.pad_from(nl - 1);
@@ -190,13 +203,20 @@ void Simulation::pair_rows_batched() {
     const auto& o = out.v;
     for (int l = 0; l < nl; ++l) {
       const int k = lane_k[l];
-      PairForce& pf = PF[TP[k]];
-      pf.f.x = o[O::FX][l], pf.f.y = o[O::FY][l], pf.f.z = o[O::FZ][l];
-      pf.tj.x = o[O::TJX][l], pf.tj.y = o[O::TJY][l], pf.tj.z = o[O::TJZ][l];
       Vec3& af = acc_f[lane_r[l]];
       Vec3& at = acc_t[lane_r[l]];
       af.x += o[O::FX][l], af.y += o[O::FY][l], af.z += o[O::FZ][l];
       at.x += o[O::TIX][l], at.y += o[O::TIY][l], at.z += o[O::TIZ][l];
+      if (const int q = XS[k]; q >= 0) {
+        PairForce& pf = PF[q];
+        pf.f.x = o[O::FX][l], pf.f.y = o[O::FY][l], pf.f.z = o[O::FZ][l];
+        pf.tj.x = o[O::TJX][l], pf.tj.y = o[O::TJY][l], pf.tj.z = o[O::TJZ][l];
+      } else {  // j in this block: the same sums, in lane (entry) order
+        Vec3& bf = acc_f[J[k] - blk_i0];
+        Vec3& bt = acc_t[J[k] - blk_i0];
+        bf.x -= o[O::FX][l], bf.y -= o[O::FY][l], bf.z -= o[O::FZ][l];
+        bt.x += o[O::TJX][l], bt.y += o[O::TJY][l], bt.z += o[O::TJZ][l];
+      }
       ContactHistory& h = H[k];
       h.shear.x = o[O::SX][l], h.shear.y = o[O::SY][l], h.shear.z = o[O::SZ][l];
       h.roll.x = o[O::MX][l], h.roll.y = o[O::MY][l], h.roll.z = o[O::MZ][l];
@@ -212,6 +232,7 @@ void Simulation::pair_rows_batched() {
   for (int b; (b = pair_claims_.next(tid)) >= 0;) {
     const int i0 = b * kRows, i1 = std::min(n, i0 + kRows);
     const int k0 = off[i0], kend = off[i1];
+    blk_i0 = i0;
     // Two forms of the same loop, bitwise alike (the same lanes in the same
     // order): where most entries touch (a dense or lattice bed) the reach
     // branch predicts well and one pass is cheapest; where about half touch
@@ -225,9 +246,9 @@ void Simulation::pair_rows_batched() {
       acc_t[i - i0] = Vec3{};
     }
     if (sparse) {
-      if (int(s.cand_k.size()) < kend - k0) {
-        s.cand_k.resize(std::size_t(kend - k0));
-        s.cand_r.resize(std::size_t(kend - k0));
+      if (int(s.cand_k.size()) < kend - k0 + L) {  // + L: padding of the last batch
+        s.cand_k.resize(std::size_t(kend - k0 + L));
+        s.cand_r.resize(std::size_t(kend - k0 + L));
         s.apart_k.resize(std::size_t(kend - k0));
       }
       int* ck = s.cand_k.data();
@@ -235,15 +256,37 @@ void Simulation::pair_rows_batched() {
       int* ak = s.apart_k.data();
       // 1. Which entries are within reach (ck, cr), which apart need clearing (ak).
       int nc = 0, na = 0;
+      bool nc_done = false;
       compact_reach(i0, i1, off, J, X, Rad, gap, BE, Live, ck, cr, ak, nc, na);
       for (int a = 0; a < na; ++a) {
         const int k = ak[a];
-        PF[TP[k]] = PairForce{};
+        if (XS[k] >= 0) PF[XS[k]] = PairForce{};
         H[k] = ContactHistory{};  // §1.5 item 7: reset on separation
         Live[k] = 0;
       }
       // 2. The entries within reach in order, kPairLanes at a time.
-      for (int c = 0; c < nc; ++c) {
+#if BIOTILL_DEM_PAIR_GATHER
+      if (!per_lane && gather_ok) {
+        for (int c = nc; c < ((nc + L - 1) / L) * L; ++c) ck[c] = ck[nc - 1], cr[c] = cr[nc - 1];  // pad: lane copies
+        for (int c = 0; c < nc; c += L) {
+          for (int q = c + L; q < std::min(nc, c + 2 * L); ++q) {  // the next batch's scattered lines
+            const int kp = ck[q], jp = J[kp];
+            __builtin_prefetch(&V[jp]);
+            __builtin_prefetch(&W[jp]);
+            __builtin_prefetch(&Mass[jp]);
+            __builtin_prefetch(&H[kp]);
+            __builtin_prefetch(reinterpret_cast<const char*>(&H[kp]) + sizeof(ContactHistory) - 1);
+            if (XS[kp] >= 0) __builtin_prefetch(&PF[XS[kp]], 1);
+          }
+          in.gather(ck + c, cr + c, i0, J, X, V, W, Rad, Mass, H);
+          nl = std::min(L, nc - c);
+          for (int l = 0; l < L; ++l) lane_k[l] = ck[c + l], lane_r[l] = cr[c + l];
+          flush();
+        }
+        nc_done = true;
+      }
+#endif
+      for (int c = 0; c < nc && !nc_done; ++c) {
         if (c + kPairPrefetch < nc) {
           const int kp = ck[c + kPairPrefetch], jp = J[kp];
           __builtin_prefetch(&V[jp]);
@@ -251,7 +294,7 @@ void Simulation::pair_rows_batched() {
           __builtin_prefetch(&Mass[jp]);
           __builtin_prefetch(&H[kp]);  // 56 B: may straddle two lines
           __builtin_prefetch(reinterpret_cast<const char*>(&H[kp]) + sizeof(ContactHistory) - 1);
-          __builtin_prefetch(&PF[TP[kp]], 1);  // written in the flush
+          if (XS[kp] >= 0) __builtin_prefetch(&PF[XS[kp]], 1);  // written in the flush
         }
         const int k = ck[c], i = i0 + cr[c], j = J[k];
         if (per_lane) in.set_consts(nl, table_.pair(Type[i], Type[j]));
@@ -268,7 +311,7 @@ void Simulation::pair_rows_batched() {
         for (int k = off[i]; k < off[i + 1]; ++k) {
           // The slot of an entry apart at the last pass is likely left alone.
           if (k + kPairPrefetch < kend)
-            prefetch_entry(k + kPairPrefetch, J, TP, X, V, W, Rad, Mass, PF, Live[k + kPairPrefetch] != 0);
+            prefetch_entry(k + kPairPrefetch, J, XS, X, V, W, Rad, Mass, PF, Live[k + kPairPrefetch] != 0);
           const int j = J[k];
           const double rj = Rad[j];
           const double reach = ri + rj + gap;
@@ -279,7 +322,7 @@ void Simulation::pair_rows_batched() {
             // separation) unless the last pass found the entry apart too; then
             // both are zero already and their lines stay untouched (pair_live_).
             if (Live[k]) {
-              PF[TP[k]] = PairForce{};
+              if (XS[k] >= 0) PF[XS[k]] = PairForce{};
               H[k] = ContactHistory{};
               Live[k] = 0;
             }
@@ -358,8 +401,8 @@ void Simulation::reduce_rows(bool final_kick) {
     // Wall slot forces of a particle 8 ahead: few particles have any, so
     // the hardware prefetcher does not see them coming.
     if (i + 8 < n && slot_count_[i + 8] > 0) __builtin_prefetch(&slot_force_[std::size_t(i + 8) * cfg_.wall_slots]);
-    Vec3 f = p_.f[i], t = p_.t[i];  // gravity + own entries, from pair_rows
-    for (int q = nl_.t_offset[i]; q < nl_.t_offset[i + 1]; ++q) {
+    Vec3 f = p_.f[i], t = p_.t[i];  // gravity + the block's entries, from the pair loop
+    for (int q = cross_off_[std::size_t(i)]; q < cross_off_[std::size_t(i) + 1]; ++q) {
       const PairForce& pf = pair_force_[q];
       f -= pf.f;
       t += pf.tj;
@@ -404,6 +447,7 @@ void Simulation::compute_forces(bool final_kick) {
   wall_part_.resize(std::size_t(nb) * nw);  // every block's sums are stored by wall_rows
   if (int(pair_scratch_.size()) < cfg_.threads) pair_scratch_.resize(std::size_t(cfg_.threads));
   pair_contacts_ = 0;  // counted by the pair loops (integer sums: thread-count free)
+  if (cross_for_ != rebuilds_ || cross_slot_.size() != nl_.num_pairs()) index_cross_entries();
   if (pair_live_for_ != rebuilds_ || pair_live_.size() != nl_.num_pairs()) {
     pair_live_.assign(nl_.num_pairs(), 1);
     pair_live_for_ = rebuilds_;

@@ -61,12 +61,51 @@ void Simulation::rebuild() {
   nl_.rebuild_keep_history(p_, skin_ + gap_, cfg_.threads, reorder ? &order : nullptr, &extra_);
   extra_.clear();  // now in the list, histories carried
   forget_tracking();
-  pair_force_.resize(nl_.num_pairs());
   index_bonds();
   copy_positions(p_.x, x_ref_, cfg_.threads);
   build_wall_candidates(rmax);
   cand_excess_ = 0;
   ++rebuilds_;
+}
+
+// Cross entries (i and j in different row blocks) in transposed order: mark
+// each transposed position whose entry is cross, and number the marks in
+// position order; an entry's slot is the number of its position, a
+// partner's first slot that of its first position.
+void Simulation::index_cross_entries() {
+  const int n = int(p_.size());
+  const std::size_t ne = nl_.num_pairs();
+  const int* off = nl_.offset.data();
+  const int* J = nl_.j.data();
+  const int* TP = nl_.t_pos.data();
+  std::vector<int>& num = cross_num_;  // per transposed position (+ end): 1 if cross, then its number
+  num.assign(ne + 1, 0);
+  cross_slot_.resize(ne);
+  cross_off_.resize(std::size_t(n) + 1);
+#pragma omp parallel num_threads(cfg_.threads)
+  {
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i)
+      for (int k = off[i]; k < off[i + 1]; ++k) num[std::size_t(TP[k])] = J[k] / kPairRows != i / kPairRows;
+#pragma omp single
+    {
+      int s = 0;
+      for (std::size_t q = 0; q <= ne; ++q) {
+        const int c = num[q];
+        num[q] = s;
+        s += c;
+      }
+      pair_force_.assign(std::size_t(num[ne]), PairForce{});
+    }
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      cross_off_[std::size_t(i)] = num[std::size_t(nl_.t_offset[i])];
+      for (int k = off[i]; k < off[i + 1]; ++k)
+        cross_slot_[std::size_t(k)] = J[k] / kPairRows != i / kPairRows ? num[std::size_t(TP[k])] : -1;
+    }
+  }
+  cross_off_[std::size_t(n)] = num[ne];
+  cross_for_ = rebuilds_;
 }
 
 double Simulation::max_radius() const {

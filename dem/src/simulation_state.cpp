@@ -18,7 +18,7 @@ namespace biotill::dem {
 
 namespace {
 constexpr char kMagic[8] = {'B', 'T', 'D', 'E', 'M', 'C', 'K', '1'};
-constexpr std::uint32_t kVersion = 5, kByteOrder = 0x01020304;
+constexpr std::uint32_t kVersion = 6, kByteOrder = 0x01020304;
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
@@ -102,7 +102,7 @@ void Simulation::save_state(std::ostream& out) const {
   w.put_vec(nl_.t_offset);
   w.put_vec(nl_.t_pos);
   w.put_vec(nl_.built_ids());
-  w.put_vec(pair_force_);
+  w.put(std::int64_t(pair_contacts_));  // version 6 (before: the pair-force buffer, per entry)
   w.put_vec(x_ref_);
   w.put_vec(slots_);
   w.put_vec(slot_count_);
@@ -276,7 +276,15 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
   nl.t_offset = r.get_vec<int>("transposed offsets");
   nl.t_pos = r.get_vec<int>(version >= 4 ? "transposed positions" : "transposed entries");
   nl.set_built_ids(r.get_vec<std::int64_t>("neighbour list ids"));
-  s.pair_force_ = r.get_vec<PairForce>("pair forces");
+  // Version 6 keeps the contact count of the last pass; older files the j
+  // sides of every entry (counted below, as num_contacts did from them).
+  std::vector<PairForce> old_pf;
+  if (version >= 6)
+    s.pair_contacts_ = long(r.get<std::int64_t>("pair contact count"));
+  else
+    old_pf = r.get_vec<PairForce>("pair forces");
+  s.pair_force_.clear();
+  s.cross_for_ = -1;  // indexed again from the list by the next force pass
   s.x_ref_ = r.get_vec<Vec3>("reference positions");
   s.slots_ = r.get_vec<WallSlot>("wall slots");
   s.slot_count_ = r.get_vec<int>("wall slot counts");
@@ -323,7 +331,7 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
     return true;
   };
   if (built && (!csr_ok(nl.offset, n, npairs) || !csr_ok(nl.t_offset, n, npairs) || nl.hist.size() != npairs ||
-                nl.t_pos.size() != npairs || s.pair_force_.size() != npairs || s.x_ref_.size() != n ||
+                nl.t_pos.size() != npairs || (version < 6 && old_pf.size() != npairs) || s.x_ref_.size() != n ||
                 s.x_cref_.size() != n))
     r.mismatch("inconsistent neighbour list");
   for (int jj : nl.j)
@@ -333,11 +341,18 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
     if (e < 0 || std::size_t(e) >= npairs) r.mismatch("transposed index out of range");
   if (version == 3) {  // entry per transposed slot and pair forces in entry order -> slot per entry, slot order
     const std::vector<int> entry = nl.t_pos;
-    const std::vector<PairForce> pf = s.pair_force_;
+    const std::vector<PairForce> pf = old_pf;
     for (std::size_t q = 0; q < npairs; ++q) {
       nl.t_pos[entry[q]] = int(q);
-      s.pair_force_[q] = pf[entry[q]];
+      old_pf[q] = pf[entry[q]];
     }
+  }
+  if (version < 6) {  // touching: a non-zero force or history (extra pairs: a history)
+    long c = 0;
+    for (std::size_t k = 0; k < npairs; ++k)
+      c += norm2(old_pf[std::size_t(nl.t_pos[k])].f) != 0 || any_history(nl.hist[k]);
+    for (const auto& x : s.extra_) c += any_history(x.h);
+    s.pair_contacts_ = c;
   }
   if (s.slots_.size() != n * cfg_.wall_slots || s.slot_count_.size() != n || s.slot_force_.size() != n * cfg_.wall_slots ||
       (!s.wall_torque_.empty() && s.wall_torque_.size() != n * cfg_.wall_slots))

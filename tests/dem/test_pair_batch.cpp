@@ -4,6 +4,7 @@
 // separated contacts, with per-lane constants of two materials.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -156,3 +157,39 @@ TEST(PairBatch, CasesCoverSlidingAndRollingCap) {
 }
 
 }  // namespace
+
+#if BIOTILL_DEM_PAIR_GATHER
+// The gathered lanes are bit for bit those set_pair fills, lane by lane,
+// for scattered rows, partners and histories, repeated entries included.
+TEST(PairBatch, GatherFillsTheLanesOfSetPair) {
+  std::mt19937 g(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int n = 500, ne = 3000;
+  std::vector<Vec3> x(n), v(n), w(n);
+  std::vector<double> rad(n), mass(n);
+  for (int i = 0; i < n; ++i) {
+    x[i] = rand_vec(g, 0.1), v[i] = rand_vec(g, 2.0), w[i] = rand_vec(g, 50.0);
+    rad[i] = 4e-3 * (0.9 + 0.2 * u(g)), mass[i] = 1e-3 * (0.5 + u(g));
+  }
+  std::vector<int> J(ne);
+  std::vector<ContactHistory> H(ne);
+  for (int k = 0; k < ne; ++k) {
+    J[k] = int(u(g) * n);
+    H[k].shear = rand_vec(g, 1e-4), H[k].roll = rand_vec(g, 1e-5), H[k].plastic = u(g);
+  }
+  for (int batch = 0; batch < 200; ++batch) {
+    int kk[8], rr[8];
+    const int i0 = int(u(g) * (n - 64));
+    for (int l = 0; l < 8; ++l) kk[l] = l == 7 ? kk[6] : int(u(g) * ne), rr[l] = int(u(g) * 64);
+    detail::PairLanes a, b;
+    for (int l = 0; l < 8; ++l) {
+      const int i = i0 + rr[l], j = J[kk[l]];
+      a.set_pair(l, x[i] - x[j], rad[i], rad[j], mass[i], mass[j], v[i] - v[j], w[i], w[j], H[kk[l]]);
+    }
+    b.gather(kk, rr, i0, J.data(), x.data(), v.data(), w.data(), rad.data(), mass.data(), H.data());
+    for (int f = 0; f <= detail::PairLanes::MZ; ++f)
+      for (int l = 0; l < 8; ++l)
+        ASSERT_EQ(std::memcmp(&a.v[f][l], &b.v[f][l], sizeof(double)), 0) << "field " << f << " lane " << l;
+  }
+}
+#endif

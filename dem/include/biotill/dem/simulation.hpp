@@ -21,6 +21,12 @@
 #include "biotill/dem/triangle_bins.hpp"
 #include "biotill/dem/walls.hpp"
 
+// Rows per block of the pair loops (a fixed constant: the sums, and so the
+// results, follow the blocks; -DBIOTILL_DEM_PAIR_ROWS=... for measurements).
+#ifndef BIOTILL_DEM_PAIR_ROWS
+#define BIOTILL_DEM_PAIR_ROWS 256
+#endif
+
 namespace biotill::dem {
 
 struct SimulationConfig {
@@ -225,10 +231,21 @@ class Simulation {
   std::vector<PlaneWall> planes_;
   std::vector<MeshWall> meshes_;
   NeighborList nl_;
-  struct PairForce {  // j-side result of one entry (i's side is summed in pair_pass)
+  struct PairForce {  // j-side result of one entry (i's side is summed in the pair loop)
     Vec3 f, tj;
   };
+  // The pair loops sum both sides of an entry into their row block's sums
+  // when j lies in the same block of kPairRows rows as i (three entries in
+  // four in a Morton-ordered bed); only the other entries ("cross") leave
+  // their j side in pair_force_, in transposed order (ascending i per j),
+  // for the reduction. Indexed from the list (index_cross_entries) at the
+  // first force pass after each rebuild or checkpoint load.
   std::vector<PairForce> pair_force_;
+  std::vector<int> cross_slot_;  // per entry: its slot in pair_force_, -1 within a block
+  std::vector<int> cross_off_;   // per particle j: its slots [cross_off_[j], cross_off_[j + 1])
+  long cross_for_ = -1;          // rebuilds_ when cross_slot_ was indexed (-1: never, or a load since)
+  std::vector<int> cross_num_;   // index_cross_entries scratch
+  void index_cross_entries();
   struct PairScratch {  // per thread: one row block of pair_rows_batched
     detail::PairLanes in;
     detail::PairLanesOut out;
@@ -239,14 +256,14 @@ class Simulation {
   // apart at the last force pass), so the batched loop need not touch them.
   // Set to 1 (unknown) for every entry after a rebuild or a checkpoint load.
   std::vector<char> pair_live_;
-  long pair_live_for_ = -1;
-  std::vector<unsigned char> pair_block_sparse_;  // per row block: < 75 % within reach at the last pass  // rebuilds_ when pair_live_ was set (-1: never)
-  static constexpr int kPairRows = 64;  // rows per block of pair_rows_batched
+  long pair_live_for_ = -1;                       // rebuilds_ when pair_live_ was set (-1: never)
+  std::vector<unsigned char> pair_block_sparse_;  // per row block: < 75 % within reach at the last pass
+  static constexpr int kPairRows = BIOTILL_DEM_PAIR_ROWS;  // rows per block of the pair loops
   detail::BlockClaims pair_claims_;     // its blocks' distribution over the threads
   static constexpr int kReduceBlock = 1024;  // particles per block of reduce_rows
   detail::BlockClaims wall_claims_, reduce_claims_, drift_claims_;  // wall_rows, reduce_rows, kick_drift
-  std::vector<char> type_used_;
-  long pair_contacts_ = -1;  // touching pairs of the last force pass (-1: unknown, count from the buffers)  // per material: a particle of it exists (set at each rebuild)
+  std::vector<char> type_used_;  // per material: a particle of it exists (set at each rebuild)
+  long pair_contacts_ = -1;  // touching pairs of the last force pass (-1: none yet, count the histories)
   std::vector<Vec3> x_ref_;   // positions at the last rebuild
   std::vector<Vec3> x_cref_;  // positions at the last wall-candidate search
   double cand_excess_ = 0;    // max |x_cref_ - x_ref_|, m

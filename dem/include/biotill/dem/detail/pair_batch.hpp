@@ -9,6 +9,9 @@
 // independent. tests/dem/test_pair_batch.cpp checks the bitwise equality.
 #include <cmath>
 #include <experimental/simd>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "biotill/dem/contact_kernel.hpp"
 
@@ -19,6 +22,12 @@ namespace stdx = std::experimental;
 #define BIOTILL_DEM_PAIR_LANES 8
 #endif
 inline constexpr int kPairLanes = BIOTILL_DEM_PAIR_LANES;
+// PairLanes::gather (AVX-512, 8 lanes); elsewhere the callers use set_pair.
+#if defined(__AVX512F__) && BIOTILL_DEM_PAIR_LANES == 8
+#define BIOTILL_DEM_PAIR_GATHER 1
+#else
+#define BIOTILL_DEM_PAIR_GATHER 0
+#endif
 using VD = stdx::fixed_size_simd<double, kPairLanes>;
 using MD = VD::mask_type;
 
@@ -51,6 +60,46 @@ struct PairLanes {
     v[SX][l] = h.shear.x, v[SY][l] = h.shear.y, v[SZ][l] = h.shear.z;
     v[MX][l] = h.roll.x, v[MY][l] = h.roll.y, v[MZ][l] = h.roll.z;
   }
+#if BIOTILL_DEM_PAIR_GATHER
+  /// All 8 lanes as set_pair would fill them for entries kk[l] of rows
+  /// i0 + rr[l] (partner J[kk[l]], history H[kk[l]]), by AVX-512 gathers:
+  /// the same values (d and vrel by the same IEEE subtraction), one vector
+  /// store per field instead of eight scalar ones. Indices are 32-bit:
+  /// callers keep 3 n and 7 entries below 2^31.
+  void gather(const int* kk, const int* rr, int i0, const int* J, const Vec3* X, const Vec3* V, const Vec3* W,
+              const double* rad, const double* mass, const ContactHistory* H) {
+    static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(ContactHistory) == 7 * sizeof(double));
+    const __m256i k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kk));
+    const __m256i i =
+        _mm256_add_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(rr)), _mm256_set1_epi32(i0));
+    const __m256i j = _mm256_i32gather_epi32(J, k, 4);
+    const __m256i i3 = _mm256_add_epi32(i, _mm256_add_epi32(i, i)), j3 = _mm256_add_epi32(j, _mm256_add_epi32(j, j));
+    const __m256i k7 = _mm256_mullo_epi32(k, _mm256_set1_epi32(7));
+    const __m256i one = _mm256_set1_epi32(1), two = _mm256_set1_epi32(2);
+    // (Masked form with a zero source: the plain one starts from an undefined register.)
+    auto g = [](__m256i idx, const double* base) {
+      return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), __mmask8(0xff), idx, base, 8);
+    };
+    auto st = [&](int f, __m512d x) { _mm512_store_pd(&v[f][0], x); };
+    auto diff3 = [&](const double* a, int f0) {
+      st(f0, _mm512_sub_pd(g(i3, a), g(j3, a)));
+      st(f0 + 1, _mm512_sub_pd(g(_mm256_add_epi32(i3, one), a), g(_mm256_add_epi32(j3, one), a)));
+      st(f0 + 2, _mm512_sub_pd(g(_mm256_add_epi32(i3, two), a), g(_mm256_add_epi32(j3, two), a)));
+    };
+    auto copy3 = [&](const double* a, __m256i idx, int f0) {
+      st(f0, g(idx, a));
+      st(f0 + 1, g(_mm256_add_epi32(idx, one), a));
+      st(f0 + 2, g(_mm256_add_epi32(idx, two), a));
+    };
+    diff3(&X[0].x, dX);
+    st(RI, g(i, rad)), st(RJ, g(j, rad)), st(MI, g(i, mass)), st(MJ, g(j, mass));
+    diff3(&V[0].x, VX);
+    copy3(&W[0].x, i3, WIX);
+    copy3(&W[0].x, j3, WJX);
+    copy3(&H[0].shear.x, k7, SX);
+    copy3(&H[0].roll.x, k7, MX);
+  }
+#endif
   /// Copies lane 'from' into lanes [from + 1, kPairLanes) (padding a batch).
   void pad_from(int from) {
     for (int f = 0; f < kFields; ++f)
