@@ -218,7 +218,8 @@ std::size_t Simulation::memory_bytes() const {
          (extra_f_.size() + extra_t_.size()) * sizeof(Vec3) + extra_flag_.size() + fast_flag_.size() +
          tracked_.capacity() * sizeof(int) + track_flag_.size() + track_ref_.size() * sizeof(Vec3) +
          pair_live_.size() + pair_block_sparse_.size() +
-         (cross_slot_.size() + cross_off_.size() + cross_num_.size()) * sizeof(int);
+         (cross_slot_.size() + cross_off_.size() + cross_num_.size() + wall_list_.size() + wall_list_off_.size()) *
+             sizeof(int);
 }
 
 }  // namespace biotill::dem

@@ -18,6 +18,8 @@ namespace {
 // Entries looked ahead by the pair loops' prefetch: far enough to cover a
 // load from L3, near enough to stay within the row block.
 constexpr int kPairPrefetch = 8;
+// The reach test reads only J (a stream) and X, Rad of j: it can look further.
+constexpr int kReachPrefetch = 16;
 
 // The j-side data of entry k and its pair-buffer slot (TP[k], if any), prefetched: j is
 // scattered over the Morton order and its lines are mostly outside L2 (the
@@ -47,8 +49,8 @@ inline void compact_reach(int i0, int i1, const int* off, const int* J, const Ve
     const Vec3 xi = X[i];
     const double ri = Rad[i];
     for (int k = off[i]; k < off[i + 1]; ++k) {
-      if (k + kPairPrefetch < kend) {
-        const int jp = J[k + kPairPrefetch];
+      if (k + kReachPrefetch < kend) {
+        const int jp = J[k + kReachPrefetch];
         __builtin_prefetch(&X[jp]);
         __builtin_prefetch(&Rad[jp]);
       }
@@ -190,7 +192,7 @@ void Simulation::pair_rows_batched() {
   if (!per_lane)
     for (int l = 0; l < L; ++l) in.set_consts(l, table_.pair(single, single));
   int lane_k[L], lane_r[L];  // entry and row (within the block) of each lane
-  Vec3 acc_f[kRows], acc_t[kRows];  // i's side per row of the block
+  Vec3 acc_f[kRows], acc_t[kRows];  // per row of the block: both sides of its entries
   int nl = 0, blk_i0 = 0;  // blk_i0: first row of the block being filled
   long touching = 0;
   auto flush = [&] {
@@ -454,6 +456,7 @@ void Simulation::compute_forces(bool final_kick) {
   }
   pair_claims_.reset((n + kPairRows - 1) / kPairRows, cfg_.threads);
   pair_block_sparse_.resize(std::size_t((n + kPairRows - 1) / kPairRows), 1);
+  if (wall_list_for_ != wall_searches_ || wall_list_n_ != n) list_wall_particles();
   wall_claims_.reset(nb, cfg_.threads);
   reduce_claims_.reset((n + kReduceBlock - 1) / kReduceBlock, cfg_.threads);
   if (extra_flag_.size() != std::size_t(n)) {

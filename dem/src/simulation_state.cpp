@@ -189,6 +189,7 @@ void Simulation::load_state(std::istream& in, const std::string& source) {
   s.time_ = r.get<double>("time");
   s.steps_ = long(r.get<std::int64_t>("step count"));
   s.pair_live_for_ = -1;  // lists replaced: every entry's slot unknown
+  s.wall_list_for_ = -1;  // and the particles with wall candidates
   s.rebuilds_ = long(r.get<std::int64_t>("rebuild count"));
   s.skin_ = r.get<double>("skin");
   s.gap_ = r.get<double>("gap");

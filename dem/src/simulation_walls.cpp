@@ -122,47 +122,54 @@ void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
   }
 }
 
+void Simulation::list_wall_particles() {
+  const int n = int(p_.size());
+  const int nb = (n + kWallBlock - 1) / kWallBlock;
+  wall_list_.clear();
+  wall_list_off_.assign(std::size_t(nb) + 1, 0);
+  const bool any = int(cand_off_.size()) == n + 1;
+  for (int i = 0; i < n; ++i) {
+    if (i % kWallBlock == 0) wall_list_off_[std::size_t(i / kWallBlock)] = int(wall_list_.size());
+    if (any && cand_off_[i] != cand_off_[i + 1])
+      wall_list_.push_back(i);
+    else
+      slot_count_[i] = 0;  // no candidate, no wall contact
+  }
+  wall_list_off_[std::size_t(nb)] = int(wall_list_.size());
+  wall_list_for_ = wall_searches_;
+  wall_list_n_ = n;
+}
+
 // Worksharing loop (inside the force pass's parallel region, no barrier at
-// the end) over fixed blocks of kWallBlock particles: new wall slots, then
+// the end) over the particles with candidates (wall_list_), in fixed blocks of kWallBlock particles: new wall slots, then
 // the block's sums of wall forces and mesh torques (ascending particle and
 // slot order within a block, blocks summed in order afterwards: the totals
 // do not depend on the thread count).
 void Simulation::wall_rows(int& failed, std::string& failure) {
-  const int n = int(p_.size());
   const int np = int(planes_.size()), nm = int(meshes_.size());
   const int nw = np + 2 * nm;
   WallSlot fresh[kMaxWallSlots];
   // Blocks from wall_claims_ (reset in compute_forces); no barrier at the end.
   const int tid = omp_get_thread_num();
+  const int* list = wall_list_.data();
   for (int b; (b = wall_claims_.next(tid)) >= 0;) {
     // Block sums kept on the stack and stored once: neighbouring blocks'
     // sums share cache lines, which two threads would bounce (nw <= 64,
     // add_plane / add_mesh).
     Vec3 acc[64];
     std::fill(acc, acc + nw, Vec3{});
-    const int iend = std::min(n, (b + 1) * kWallBlock);
-    // The slots of the next kWallPrefetch particles with candidates,
-    // prefetched: those particles are sparse, and their slot lines missed
-    // the caches (the old-slot lookup took most of wall_contacts).
-    constexpr int kWallPrefetch = 2;
-    int ahead = b * kWallBlock, pending = 0;  // scanned below ahead; pending: prefetched, not reached
-    for (int i = b * kWallBlock; i < iend; ++i) {
-      if (cand_off_.empty() || cand_off_[i] == cand_off_[i + 1]) {
-        slot_count_[i] = 0;
-        continue;
+    const int q0 = wall_list_off_[std::size_t(b)], q1 = wall_list_off_[std::size_t(b) + 1];
+    for (int q = q0; q < q1; ++q) {
+      const int i = list[q];
+      // The slots of the particle two ahead in the list, prefetched: those
+      // particles are sparse, and their slot lines missed the caches (the
+      // old-slot lookup took most of wall_contacts).
+      if (q + 2 < q1) {
+        const std::size_t s2 = std::size_t(list[q + 2]) * cfg_.wall_slots;
+        __builtin_prefetch(&slots_[s2]);
+        __builtin_prefetch(reinterpret_cast<const char*>(&slots_[s2]) + 63);  // a slot may span two lines
+        __builtin_prefetch(&slot_force_[s2], 1);
       }
-      if (i < ahead)
-        --pending;
-      else
-        ahead = i + 1;
-      for (; ahead < iend && pending < kWallPrefetch; ++ahead)
-        if (cand_off_[ahead] != cand_off_[ahead + 1]) {
-          const std::size_t s0 = std::size_t(ahead) * cfg_.wall_slots;
-          __builtin_prefetch(&slots_[s0]);
-          __builtin_prefetch(reinterpret_cast<const char*>(&slots_[s0]) + 63);  // a slot may span two lines
-          __builtin_prefetch(&slot_force_[s0], 1);
-          ++pending;
-        }
       int nnew = 0;
       try {
         wall_contacts(i, fresh, nnew);
@@ -176,14 +183,14 @@ void Simulation::wall_rows(int& failed, std::string& failure) {
       const std::size_t s0 = std::size_t(i) * cfg_.wall_slots;
       std::copy(fresh, fresh + nnew, &slots_[s0]);
       slot_count_[i] = nnew;
-      for (int q = 0; q < nnew; ++q) {
-        const std::int64_t key = fresh[q].key;
+      for (int c = 0; c < nnew; ++c) {
+        const std::int64_t key = fresh[c].key;
         if (key < np) {
-          acc[key] -= slot_force_[s0 + q].f;
+          acc[key] -= slot_force_[s0 + c].f;
         } else {
           const int m = int((key >> 32) - 1);
-          acc[np + 2 * m] -= slot_force_[s0 + q].f;
-          acc[np + 2 * m + 1] += wall_torque_[s0 + q];
+          acc[np + 2 * m] -= slot_force_[s0 + c].f;
+          acc[np + 2 * m + 1] += wall_torque_[s0 + c];
         }
       }
     }

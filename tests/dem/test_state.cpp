@@ -45,6 +45,11 @@ TEST(DemState, SaveLoadContinuesBitwiseOn1And2Threads) {
     resumed->load_state(in, "bed.ckpt");
     EXPECT_EQ(resumed->steps_done(), 150);
     EXPECT_GT(resumed->num_contacts(), 50u);  // histories were live at the save
+    {  // the contact count of the last pass is saved (version 6), not estimated from the histories
+      auto at_save = cohesive_bed(threads);
+      at_save->run(150);
+      EXPECT_EQ(resumed->num_contacts(), at_save->num_contacts());
+    }
     EXPECT_NE(resumed->mesh(0).rotation_angle(), 0.0);
     EXPECT_LT(resumed->mesh(0).force().z, 0.0);  // mesh contacts (wall slots) were live too
     EXPECT_LT(resumed->plane_force(0).x, 0.0);   // and plane contacts

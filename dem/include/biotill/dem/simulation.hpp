@@ -302,6 +302,14 @@ class Simulation {
   std::vector<Vec3> wall_torque_;  // per slot: torque on a mesh about its pivot
   std::vector<double> slot_wear_;  // per slot: |F_n| |v_t,rel| for meshes tracking loads
   std::vector<Vec3> wall_part_;    // per kWallBlock block: wall force / mesh torque sums
+  // The particles with wall candidates (ascending) and each kWallBlock
+  // block's first of them: wall_rows visits only those (an eighth of a bed
+  // in a box). Listed at the first force pass after each candidate search
+  // or checkpoint load, when the others' slot counts are set to zero.
+  std::vector<int> wall_list_, wall_list_off_;
+  long wall_list_for_ = -1;  // wall_searches_ when listed (-1: never, or a load since)
+  int wall_list_n_ = -1;     // particle count when listed
+  void list_wall_particles();
   // Wall candidates per particle (CSR of keys: planes, then mesh triangles).
   std::vector<int> cand_off_, cand_off_next_;
   std::vector<std::int64_t> cand_;
