@@ -203,29 +203,49 @@ void Simulation::pair_rows_batched() {
     // so each row's sum runs in entry order.
     using O = detail::PairLanesOut::Field;
     const auto& o = out.v;
-    for (int l = 0; l < nl; ++l) {
+    // Local copies: for all the compiler knows, the stores below could
+    // change what the closure's references point to (it reloaded them).
+    Vec3* const af = acc_f;
+    Vec3* const at = acc_t;
+    const int* const Jl = J;
+    const int* const XSl = XS;
+    PairForce* const PFl = PF;
+    ContactHistory* const Hl = H;
+    char* const Lv = Live;
+    const int bi0 = blk_i0, m = nl;
+    long touch = 0;
+    // Row i's sums in registers while its lanes last (i side), written back
+    // when the row changes: a j side always goes to a later row (j > i), so
+    // every row still sees its terms in lane order.
+    int cur = lane_r[0];
+    Vec3 cf = af[cur], ct = at[cur];
+    for (int l = 0; l < m; ++l) {
       const int k = lane_k[l];
-      Vec3& af = acc_f[lane_r[l]];
-      Vec3& at = acc_t[lane_r[l]];
-      af.x += o[O::FX][l], af.y += o[O::FY][l], af.z += o[O::FZ][l];
-      at.x += o[O::TIX][l], at.y += o[O::TIY][l], at.z += o[O::TIZ][l];
-      if (const int q = XS[k]; q >= 0) {
-        PairForce& pf = PF[q];
+      if (const int r = lane_r[l]; r != cur) {
+        af[cur] = cf, at[cur] = ct;
+        cur = r, cf = af[r], ct = at[r];
+      }
+      cf.x += o[O::FX][l], cf.y += o[O::FY][l], cf.z += o[O::FZ][l];
+      ct.x += o[O::TIX][l], ct.y += o[O::TIY][l], ct.z += o[O::TIZ][l];
+      if (const int q = XSl[k]; q >= 0) {
+        PairForce& pf = PFl[q];
         pf.f.x = o[O::FX][l], pf.f.y = o[O::FY][l], pf.f.z = o[O::FZ][l];
         pf.tj.x = o[O::TJX][l], pf.tj.y = o[O::TJY][l], pf.tj.z = o[O::TJZ][l];
       } else {  // j in this block: the same sums, in lane (entry) order
-        Vec3& bf = acc_f[J[k] - blk_i0];
-        Vec3& bt = acc_t[J[k] - blk_i0];
+        Vec3& bf = af[Jl[k] - bi0];
+        Vec3& bt = at[Jl[k] - bi0];
         bf.x -= o[O::FX][l], bf.y -= o[O::FY][l], bf.z -= o[O::FZ][l];
         bt.x += o[O::TJX][l], bt.y += o[O::TJY][l], bt.z += o[O::TJZ][l];
       }
-      ContactHistory& h = H[k];
+      ContactHistory& h = Hl[k];
       h.shear.x = o[O::SX][l], h.shear.y = o[O::SY][l], h.shear.z = o[O::SZ][l];
       h.roll.x = o[O::MX][l], h.roll.y = o[O::MY][l], h.roll.z = o[O::MZ][l];
       h.plastic = 0;
-      if (!Live[k]) Live[k] = 1;  // (a store only when it changes: the line stays clean)
-      touching += long(o[O::TOUCH][l]);
+      if (!Lv[k]) Lv[k] = 1;  // (a store only when it changes: the line stays clean)
+      touch += long(o[O::TOUCH][l]);
     }
+    af[cur] = cf, at[cur] = ct;
+    touching += touch;
     nl = 0;
   };
   // Blocks claimed from contiguous per-thread ranges (detail/block_claims.hpp;
