@@ -45,14 +45,24 @@ double kick_drift(Particles& p, const std::vector<Vec3>& x_ref, double dt, int t
       std::vector<int> out;  // local while it grows (the headers in moved share cache lines)
       if (moved) out.swap((*moved)[std::size_t(b)]);
       out.clear();
+      // Locals: the stores through v, w, x could alias the vectors' own
+      // data pointers for all the compiler knows (it reloaded them).
+      Vec3* const X = p.x.data();
+      Vec3* const V = p.v.data();
+      Vec3* const W = p.w.data();
+      const Vec3* const F = p.f.data();
+      const Vec3* const T = p.t.data();
+      const double* const im = p.inv_mass.data();
+      const double* const ii = p.inv_inertia.data();
+      const Vec3* const xr = x_ref.data();
       for (int i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
-        p.v[i] += (h * p.inv_mass[i]) * p.f[i];
-        p.w[i] += (h * p.inv_inertia[i]) * p.t[i];
-        p.x[i] += dt * p.v[i];
-        const double d2 = norm2(p.x[i] - x_ref[i]);
+        V[i] += (h * im[i]) * F[i];
+        W[i] += (h * ii[i]) * T[i];
+        X[i] += dt * V[i];
+        const double d2 = norm2(X[i] - xr[i]);
         maxd2 = std::max(maxd2, d2);
         if (moved && d2 > over2) out.push_back(i);
-        if (xc) maxc2 = std::max(maxc2, norm2(p.x[i] - xc[i]));
+        if (xc) maxc2 = std::max(maxc2, norm2(X[i] - xc[i]));
       }
       if (moved) out.swap((*moved)[std::size_t(b)]);
     }

@@ -415,6 +415,23 @@ void Simulation::dispatch_pair_rows() {
 void Simulation::reduce_rows(bool final_kick) {
   const int n = int(p_.size());
   const double h = 0.5 * cfg_.dt;
+  // Locals (the stores through f, v, ... could alias members, for all the
+  // compiler knows: it reloaded each vector's data every particle).
+  Vec3* const F = p_.f.data();
+  Vec3* const T = p_.t.data();
+  Vec3* const V = p_.v.data();
+  Vec3* const W = p_.w.data();
+  const double* const inv_m = p_.inv_mass.data();
+  const double* const inv_i = p_.inv_inertia.data();
+  const int* const xoff = cross_off_.data();
+  const PairForce* const PF = pair_force_.data();
+  const bool bonds = !bonds_.empty();
+  const char* const xflag = extra_flag_.data();
+  const Vec3* const xf = extra_f_.data();
+  const Vec3* const xt = extra_t_.data();
+  const int* const ns_of = slot_count_.data();
+  const SlotForce* const SF = slot_force_.data();
+  const std::size_t ws = std::size_t(cfg_.wall_slots);
   // Blocks from the same contiguous per-thread ranges as the pair loop (a
   // thread mostly reads what it wrote there); the region's end is the barrier.
   const int tid = omp_get_thread_num();
@@ -422,14 +439,13 @@ void Simulation::reduce_rows(bool final_kick) {
   for (int i = b * kReduceBlock; i < std::min(n, (b + 1) * kReduceBlock); ++i) {
     // Wall slot forces of a particle 8 ahead: few particles have any, so
     // the hardware prefetcher does not see them coming.
-    if (i + 8 < n && slot_count_[i + 8] > 0) __builtin_prefetch(&slot_force_[std::size_t(i + 8) * cfg_.wall_slots]);
-    Vec3 f = p_.f[i], t = p_.t[i];  // gravity + the block's entries, from the pair loop
-    for (int q = cross_off_[std::size_t(i)]; q < cross_off_[std::size_t(i) + 1]; ++q) {
-      const PairForce& pf = pair_force_[q];
-      f -= pf.f;
-      t += pf.tj;
+    if (i + 8 < n && ns_of[i + 8] > 0) __builtin_prefetch(&SF[std::size_t(i + 8) * ws]);
+    Vec3 f = F[i], t = T[i];  // gravity + the block's entries, from the pair loop
+    for (int q = xoff[i]; q < xoff[i + 1]; ++q) {
+      f -= PF[q].f;
+      t += PF[q].tj;
     }
-    if (!bonds_.empty())
+    if (bonds)
       for (int q = bond_off_[i]; q < bond_off_[i + 1]; ++q) {
         const BondOutput& bo = bond_force_[bond_ref_[q] >> 1];
         if (bond_ref_[q] & 1) {
@@ -440,20 +456,20 @@ void Simulation::reduce_rows(bool final_kick) {
           t += bo.ti;
         }
       }
-    if (extra_flag_[std::size_t(i)]) {  // extra pairs (simulation_extra_pairs.cpp)
-      f += extra_f_[std::size_t(i)];
-      t += extra_t_[std::size_t(i)];
+    if (xflag[i]) {  // extra pairs (simulation_extra_pairs.cpp)
+      f += xf[i];
+      t += xt[i];
     }
-    const int ns = slot_count_[i];
+    const int ns = ns_of[i];
     for (int q = 0; q < ns; ++q) {
-      f += slot_force_[std::size_t(i) * cfg_.wall_slots + q].f;
-      t += slot_force_[std::size_t(i) * cfg_.wall_slots + q].torque;
+      f += SF[std::size_t(i) * ws + q].f;
+      t += SF[std::size_t(i) * ws + q].torque;
     }
-    p_.f[i] = f;
-    p_.t[i] = t;
+    F[i] = f;
+    T[i] = t;
     if (final_kick) {
-      p_.v[i] += (h * p_.inv_mass[i]) * f;
-      p_.w[i] += (h * p_.inv_inertia[i]) * t;
+      V[i] += (h * inv_m[i]) * f;
+      W[i] += (h * inv_i[i]) * t;
     }
   }
 }
