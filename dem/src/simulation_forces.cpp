@@ -39,11 +39,12 @@ inline void prefetch_entry(int k, const int* J, const int* TP, const Vec3* X, co
 // The reach test of row block [i0, i1) of pair_rows_batched without a
 // branch: about half the entries of a poured bed touch, in no order a
 // predictor learns. Entries within reach go to ck (entry) / cr (row - i0)
-// in entry order; those apart whose slot or history may be non-zero (Live)
+// / cx, cy, cz (x_i - x_j) in entry order; those apart whose slot or history may be non-zero (Live)
 // to ak, to be cleared. The rest were apart at the last pass already: their
 // scattered slots and histories (a cache miss each) stay untouched.
 inline void compact_reach(int i0, int i1, const int* off, const int* J, const Vec3* X, const double* Rad, double gap,
-                          const char* BE, const char* Live, int* ck, int* cr, int* ak, int& nc, int& na) {
+                          const char* BE, const char* Live, int* ck, int* cr, int* ak, double* cx, double* cy,
+                          double* cz, int& nc, int& na) {
   const int kend = off[i1];
   for (int i = i0; i < i1; ++i) {
     const Vec3 xi = X[i];
@@ -56,12 +57,14 @@ inline void compact_reach(int i0, int i1, const int* off, const int* J, const Ve
       }
       const int j = J[k];
       const double reach = ri + Rad[j] + gap;
-      const double r2 = norm2(xi - X[j]);
+      const Vec3 d = xi - X[j];
+      const double r2 = norm2(d);
       // The scalar test's verdict (r2 >= reach^2, r2 == 0 or bonded: apart),
       // so NaN distances count as within reach (the health check reports them).
       const int within = int(!(r2 >= reach * reach)) & int(r2 != 0.0) & int(!(BE && BE[k]));
       ck[nc] = k;
       cr[nc] = i - i0;
+      cx[nc] = d.x, cy[nc] = d.y, cz[nc] = d.z;  // d = x_i - x_j, for the lanes
       ak[na] = k;
       nc += within;
       na += (1 - within) & int(Live[k]);
@@ -272,6 +275,7 @@ void Simulation::pair_rows_batched() {
         s.cand_k.resize(std::size_t(kend - k0 + L));
         s.cand_r.resize(std::size_t(kend - k0 + L));
         s.apart_k.resize(std::size_t(kend - k0));
+        for (auto* c : {&s.cand_x, &s.cand_y, &s.cand_z}) c->resize(std::size_t(kend - k0 + L));
       }
       int* ck = s.cand_k.data();
       int* cr = s.cand_r.data();
@@ -279,7 +283,10 @@ void Simulation::pair_rows_batched() {
       // 1. Which entries are within reach (ck, cr), which apart need clearing (ak).
       int nc = 0, na = 0;
       bool nc_done = false;
-      compact_reach(i0, i1, off, J, X, Rad, gap, BE, Live, ck, cr, ak, nc, na);
+      double* cx = s.cand_x.data();
+      double* cy = s.cand_y.data();
+      double* cz = s.cand_z.data();
+      compact_reach(i0, i1, off, J, X, Rad, gap, BE, Live, ck, cr, ak, cx, cy, cz, nc, na);
       for (int a = 0; a < na; ++a) {
         const int k = ak[a];
         if (XS[k] >= 0) PF[XS[k]] = PairForce{};
@@ -289,7 +296,8 @@ void Simulation::pair_rows_batched() {
       // 2. The entries within reach in order, kPairLanes at a time.
 #if BIOTILL_DEM_PAIR_GATHER
       if (!per_lane && gather_ok) {
-        for (int c = nc; c < ((nc + L - 1) / L) * L; ++c) ck[c] = ck[nc - 1], cr[c] = cr[nc - 1];  // pad: lane copies
+        for (int c = nc; c < ((nc + L - 1) / L) * L; ++c)  // pad: lane copies
+          ck[c] = ck[nc - 1], cr[c] = cr[nc - 1], cx[c] = cx[nc - 1], cy[c] = cy[nc - 1], cz[c] = cz[nc - 1];
         for (int c = 0; c < nc; c += L) {
           for (int q = c + L; q < std::min(nc, c + 2 * L); ++q) {  // the next batch's scattered lines
             const int kp = ck[q], jp = J[kp];
@@ -300,7 +308,7 @@ void Simulation::pair_rows_batched() {
             __builtin_prefetch(reinterpret_cast<const char*>(&H[kp]) + sizeof(ContactHistory) - 1);
             if (XS[kp] >= 0) __builtin_prefetch(&PF[XS[kp]], 1);
           }
-          in.gather(ck + c, cr + c, i0, J, X, V, W, Rad, Mass, H);
+          in.gather(ck + c, cr + c, i0, cx + c, cy + c, cz + c, J, V, W, Rad, Mass, H);
           nl = std::min(L, nc - c);
           for (int l = 0; l < L; ++l) lane_k[l] = ck[c + l], lane_r[l] = cr[c + l];
           flush();

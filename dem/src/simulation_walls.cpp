@@ -125,17 +125,33 @@ void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
 void Simulation::list_wall_particles() {
   const int n = int(p_.size());
   const int nb = (n + kWallBlock - 1) / kWallBlock;
-  wall_list_.clear();
-  wall_list_off_.assign(std::size_t(nb) + 1, 0);
   const bool any = int(cand_off_.size()) == n + 1;
-  for (int i = 0; i < n; ++i) {
-    if (i % kWallBlock == 0) wall_list_off_[std::size_t(i / kWallBlock)] = int(wall_list_.size());
-    if (any && cand_off_[i] != cand_off_[i + 1])
-      wall_list_.push_back(i);
-    else
-      slot_count_[i] = 0;  // no candidate, no wall contact
+  wall_list_off_.assign(std::size_t(nb) + 1, 0);
+  // Per block: count, then (after the prefix) list; blocks in parallel.
+#pragma omp parallel num_threads(cfg_.threads)
+  {
+#pragma omp for schedule(static)
+    for (int b = 0; b < nb; ++b) {
+      int c = 0;
+      for (int i = b * kWallBlock; i < std::min(n, (b + 1) * kWallBlock); ++i)
+        c += any && cand_off_[i] != cand_off_[i + 1];
+      wall_list_off_[std::size_t(b) + 1] = c;
+    }
+#pragma omp single
+    {
+      for (int b = 0; b < nb; ++b) wall_list_off_[std::size_t(b) + 1] += wall_list_off_[std::size_t(b)];
+      wall_list_.resize(std::size_t(wall_list_off_[std::size_t(nb)]));
+    }
+#pragma omp for schedule(static)
+    for (int b = 0; b < nb; ++b) {
+      int q = wall_list_off_[std::size_t(b)];
+      for (int i = b * kWallBlock; i < std::min(n, (b + 1) * kWallBlock); ++i)
+        if (any && cand_off_[i] != cand_off_[i + 1])
+          wall_list_[std::size_t(q++)] = i;
+        else
+          slot_count_[i] = 0;  // no candidate, no wall contact
+    }
   }
-  wall_list_off_[std::size_t(nb)] = int(wall_list_.size());
   wall_list_for_ = wall_searches_;
   wall_list_n_ = n;
 }

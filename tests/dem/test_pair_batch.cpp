@@ -179,14 +179,17 @@ TEST(PairBatch, GatherFillsTheLanesOfSetPair) {
   }
   for (int batch = 0; batch < 200; ++batch) {
     int kk[8], rr[8];
+    double dx[8], dy[8], dz[8];
     const int i0 = int(u(g) * (n - 64));
     for (int l = 0; l < 8; ++l) kk[l] = l == 7 ? kk[6] : int(u(g) * ne), rr[l] = int(u(g) * 64);
     detail::PairLanes a, b;
     for (int l = 0; l < 8; ++l) {
       const int i = i0 + rr[l], j = J[kk[l]];
-      a.set_pair(l, x[i] - x[j], rad[i], rad[j], mass[i], mass[j], v[i] - v[j], w[i], w[j], H[kk[l]]);
+      const Vec3 d = x[i] - x[j];
+      dx[l] = d.x, dy[l] = d.y, dz[l] = d.z;
+      a.set_pair(l, d, rad[i], rad[j], mass[i], mass[j], v[i] - v[j], w[i], w[j], H[kk[l]]);
     }
-    b.gather(kk, rr, i0, J.data(), x.data(), v.data(), w.data(), rad.data(), mass.data(), H.data());
+    b.gather(kk, rr, i0, dx, dy, dz, J.data(), v.data(), w.data(), rad.data(), mass.data(), H.data());
     for (int f = 0; f <= detail::PairLanes::MZ; ++f)
       for (int l = 0; l < 8; ++l)
         ASSERT_EQ(std::memcmp(&a.v[f][l], &b.v[f][l], sizeof(double)), 0) << "field " << f << " lane " << l;

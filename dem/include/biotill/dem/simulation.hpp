@@ -250,6 +250,7 @@ class Simulation {
     detail::PairLanes in;
     detail::PairLanesOut out;
     std::vector<int> cand_k, cand_r, apart_k;  // the block's entries within reach (and row) / apart
+    std::vector<double> cand_x, cand_y, cand_z;  // x_i - x_j of the entries within reach
   };
   std::vector<PairScratch> pair_scratch_;
   // Per entry: 0 = its pair-buffer slot and history are known zero (it was

@@ -62,12 +62,13 @@ struct PairLanes {
   }
 #if BIOTILL_DEM_PAIR_GATHER
   /// All 8 lanes as set_pair would fill them for entries kk[l] of rows
-  /// i0 + rr[l] (partner J[kk[l]], history H[kk[l]]), by AVX-512 gathers:
-  /// the same values (d and vrel by the same IEEE subtraction), one vector
-  /// store per field instead of eight scalar ones. Indices are 32-bit:
-  /// callers keep 3 n and 7 entries below 2^31.
-  void gather(const int* kk, const int* rr, int i0, const int* J, const Vec3* X, const Vec3* V, const Vec3* W,
-              const double* rad, const double* mass, const ContactHistory* H) {
+  /// i0 + rr[l] (partner J[kk[l]], history H[kk[l]], d = x_i - x_j given in
+  /// dx, dy, dz), by AVX-512 gathers: the same values (vrel by the same IEEE
+  /// subtraction), one vector store per field instead of eight scalar ones.
+  /// Indices are 32-bit: callers keep 3 n and 7 entries below 2^31.
+  void gather(const int* kk, const int* rr, int i0, const double* dx, const double* dy, const double* dz,
+              const int* J, const Vec3* V, const Vec3* W, const double* rad, const double* mass,
+              const ContactHistory* H) {
     static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(ContactHistory) == 7 * sizeof(double));
     const __m256i k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kk));
     const __m256i i =
@@ -91,7 +92,7 @@ struct PairLanes {
       st(f0 + 1, g(_mm256_add_epi32(idx, one), a));
       st(f0 + 2, g(_mm256_add_epi32(idx, two), a));
     };
-    diff3(&X[0].x, dX);
+    st(dX, _mm512_loadu_pd(dx)), st(dY, _mm512_loadu_pd(dy)), st(dZ, _mm512_loadu_pd(dz));
     st(RI, g(i, rad)), st(RJ, g(j, rad)), st(MI, g(i, mass)), st(MJ, g(j, mass));
     diff3(&V[0].x, VX);
     copy3(&W[0].x, i3, WIX);
