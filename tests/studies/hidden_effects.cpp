@@ -75,7 +75,7 @@ DiagnosisResult run_diagnosis(const MeasuredData& data, bool confirm) {
 std::string named(const DiagnosisResult& r) { return r.named < 0 ? "" : r.candidates[r.named].cause.key; }
 
 std::string describe(const DiagnosisResult& r) {
-  std::string s = fmt::format("base RMS {:.2f} %; {}\n", r.base_rmse_percent, r.verdict);
+  std::string s = fmt::format("base RMS {:.2f} %; {}\nresiduals: {}\n", r.base_rmse_percent, r.verdict, r.before.summary);
   for (const auto& c : r.candidates) {
     if (!c.tested) {
       s += fmt::format("  {}: not tested ({})\n", c.cause.key, c.cause.not_applicable);
