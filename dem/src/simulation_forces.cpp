@@ -21,11 +21,11 @@ constexpr int kPairPrefetch = 8;
 // The reach test reads only J (a stream) and X, Rad of j: it can look further.
 constexpr int kReachPrefetch = 16;
 
-// The j-side data of entry k and its pair-buffer slot (TP[k], if any), prefetched: j is
+// The j-side data of entry k and its pair-buffer slot (XS[k], if a cross entry), prefetched: j is
 // scattered over the Morton order and its lines are mostly outside L2 (the
 // stalls perf annotate showed in the reach test; 12 % of a blade step).
 template <class PF>
-inline void prefetch_entry(int k, const int* J, const int* TP, const Vec3* X, const Vec3* V, const Vec3* W,
+inline void prefetch_entry(int k, const int* J, const int* XS, const Vec3* X, const Vec3* V, const Vec3* W,
                            const double* Rad, const double* Mass, PF* P, bool slot = true) {
   const int j = J[k];
   __builtin_prefetch(&X[j]);
@@ -33,7 +33,7 @@ inline void prefetch_entry(int k, const int* J, const int* TP, const Vec3* X, co
   __builtin_prefetch(&W[j]);
   __builtin_prefetch(&Rad[j]);
   __builtin_prefetch(&Mass[j]);
-  if (slot && TP[k] >= 0) __builtin_prefetch(&P[TP[k]], 1);  // written in the flush (cross entries)
+  if (slot && XS[k] >= 0) __builtin_prefetch(&P[XS[k]], 1);  // written in the flush
 }
 
 // The reach test of row block [i0, i1) of pair_rows_batched without a
@@ -328,7 +328,7 @@ void Simulation::pair_rows_batched() {
         }
         const int k = ck[c], i = i0 + cr[c], j = J[k];
         if (per_lane) in.set_consts(nl, table_.pair(Type[i], Type[j]));
-        in.set_pair(nl, X[i] - X[j], Rad[i], Rad[j], Mass[i], Mass[j], V[i] - V[j], W[i], W[j], H[k]);
+        in.set_pair(nl, {cx[c], cy[c], cz[c]}, Rad[i], Rad[j], Mass[i], Mass[j], V[i] - V[j], W[i], W[j], H[k]);
         lane_k[nl] = k;
         lane_r[nl++] = cr[c];
         if (nl == L) flush();
