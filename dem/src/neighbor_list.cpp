@@ -174,28 +174,47 @@ void NeighborList::build_lists(const Particles& p, double extra, int threads) {
     std::vector<int> out;  // local while it grows (block's headers share cache lines)
     out.swap(block[b]);
     out.clear();
+    // Locals: out's stores could alias the vectors' own data pointers for all
+    // the compiler knows (it reloaded them at every candidate).
+    const int* const CS = cell_start.data();
+    const int* const CL = cell_list.data();
+    const Packed* const PK = packed.data();
+    const int* const Body = p.body.data();
+    std::vector<int> row_buf;  // one particle's partners, sorted before they join out
     for (int i = lo; i < hi; ++i) {
       const std::size_t first = out.size();
       const int c = cell_of[i];
       const int ix = c % g.nx, iy = (c / g.nx) % g.ny, iz = c / (g.nx * g.ny);
       const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, g.nx - 1);
+      const int z0 = std::max(iz - 1, 0), z1 = std::min(iz + 1, g.nz - 1);
+      const int y0 = std::max(iy - 1, 0), y1 = std::min(iy + 1, g.ny - 1);
+      int ncand = 0;
+      for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y) {
+          const int row = (z * g.ny + y) * g.nx;
+          ncand += CS[row + x1 + 1] - CS[row + x0];
+        }
+      if (int(row_buf.size()) < ncand) row_buf.resize(std::size_t(ncand));
+      int* const rb = row_buf.data();
+      int m = 0;
       const Vec3 xi = p.x[i];
       const double ri = p.radius[i];
-      const int bi = p.body[i];
-      for (int z = std::max(iz - 1, 0); z <= std::min(iz + 1, g.nz - 1); ++z)
-        for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, g.ny - 1); ++y) {
+      const int bi = Body[i];
+      for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y) {
           const int row = (z * g.ny + y) * g.nx;
-          for (int k = cell_start[row + x0]; k < cell_start[row + x1 + 1]; ++k) {
-            const int jj = cell_list[k];
+          for (int k = CS[row + x0]; k < CS[row + x1 + 1]; ++k) {
+            const int jj = CL[k];
             if (jj <= i) continue;
-            if (bi >= 0 && p.body[jj] == bi) continue;  // members of one rigid clump never touch
-            const Packed& q = packed[k];
+            if (bi >= 0 && Body[jj] == bi) continue;  // members of one rigid clump never touch
+            const Packed& q = PK[k];
             const double dx = xi.x - q.x, dy = xi.y - q.y, dz = xi.z - q.z;
             const double cut = ri + q.r + extra;
-            if (dx * dx + dy * dy + dz * dz < cut * cut) out.push_back(jj);
+            if (dx * dx + dy * dy + dz * dz < cut * cut) rb[m++] = jj;
           }
         }
-      std::sort(out.begin() + first, out.end());
+      std::sort(rb, rb + m);
+      out.insert(out.end(), rb, rb + m);
       offset[i + 1] = int(out.size() - first);
     }
     out.swap(block[b]);

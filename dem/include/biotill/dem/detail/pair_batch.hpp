@@ -9,6 +9,7 @@
 // independent. tests/dem/test_pair_batch.cpp checks the bitwise equality.
 #include <cmath>
 #include <experimental/simd>
+#include <type_traits>
 #if defined(__AVX512F__)
 #include <immintrin.h>
 #endif
@@ -28,7 +29,11 @@ inline constexpr int kPairLanes = BIOTILL_DEM_PAIR_LANES;
 #else
 #define BIOTILL_DEM_PAIR_GATHER 0
 #endif
-using VD = stdx::fixed_size_simd<double, kPairLanes>;
+// The native ABI where it has kPairLanes lanes (AVX-512: 8): GCC 12 left the
+// fixed-size ABI's masked assignments (where()) as out-of-line calls in the
+// kernel (1 % of a tillage step); the same operations either way.
+using VD = std::conditional_t<stdx::native_simd<double>::size() == kPairLanes, stdx::native_simd<double>,
+                              stdx::fixed_size_simd<double, kPairLanes>>;
 using MD = VD::mask_type;
 
 /// Inputs of kPairLanes contacts, lane-major (SoA), filled by the caller.
