@@ -36,6 +36,32 @@ using VD = std::conditional_t<stdx::native_simd<double>::size() == kPairLanes, s
                               stdx::fixed_size_simd<double, kPairLanes>>;
 using MD = VD::mask_type;
 
+#if BIOTILL_DEM_PAIR_GATHER
+/// Eight lanes of three doubles (x, y, z), one register each.
+struct Lanes3 {
+  __m512d x, y, z;
+};
+/// Lane l's x, y, z from the three doubles at p(l): one masked load per lane
+/// (it reads no further, so the last element of an array is safe) and a
+/// transpose of the eight; bitwise the values, 2.4 times faster than three
+/// AVX-512 gathers on this project's AMD machine.
+template <class P>
+inline Lanes3 load_lanes3(P p) {
+  __m256d q[8];
+  for (int l = 0; l < 8; ++l) q[l] = _mm256_maskz_loadu_pd(__mmask8(0x7), p(l));
+  const __m512d z01 = _mm512_insertf64x4(_mm512_castpd256_pd512(q[0]), q[1], 1);
+  const __m512d z23 = _mm512_insertf64x4(_mm512_castpd256_pd512(q[2]), q[3], 1);
+  const __m512d z45 = _mm512_insertf64x4(_mm512_castpd256_pd512(q[4]), q[5], 1);
+  const __m512d z67 = _mm512_insertf64x4(_mm512_castpd256_pd512(q[6]), q[7], 1);
+  // t0 = (x0 x2 z0 z2 | x1 x3 z1 z3), t1 the same with y; t2, t3 lanes 4-7.
+  const __m512d t0 = _mm512_unpacklo_pd(z01, z23), t1 = _mm512_unpackhi_pd(z01, z23);
+  const __m512d t2 = _mm512_unpacklo_pd(z45, z67), t3 = _mm512_unpackhi_pd(z45, z67);
+  const __m512i ix = _mm512_set_epi64(13, 9, 12, 8, 5, 1, 4, 0);
+  const __m512i iz = _mm512_set_epi64(15, 11, 14, 10, 7, 3, 6, 2);
+  return {_mm512_permutex2var_pd(t0, ix, t2), _mm512_permutex2var_pd(t1, ix, t3), _mm512_permutex2var_pd(t0, iz, t2)};
+}
+#endif
+
 /// Inputs of kPairLanes contacts, lane-major (SoA), filled by the caller.
 /// Vectors as in ContactInput: d = x_i - x_j, vrel = v_i - v_j; shear and
 /// roll are the stored ContactHistory. Pair constants per lane (from
@@ -69,11 +95,9 @@ struct PairLanes {
   /// All 8 lanes as set_pair would fill them for entries kk[l] of rows
   /// i0 + rr[l] (partner J[kk[l]], history H[kk[l]], d = x_i - x_j given in
   /// dx, dy, dz): the same values (vrel by the same IEEE subtraction), one
-  /// vector store per field instead of eight scalar ones. Radii and masses
-  /// by AVX-512 gathers; each lane's Vec3s (v, w, shear, roll) by one masked
-  /// load and a transpose of the eight: 2.4 times faster than three gathers
-  /// on this project's AMD machine. Indices are 32-bit: callers keep 3 n
-  /// below 2^31.
+  /// vector store per field instead of eight scalar ones. Radii and masses by
+  /// AVX-512 gathers, the Vec3s (v, w, shear, roll) by load_lanes3. Gather
+  /// indices are 32-bit: callers keep n below 2^31.
   void gather(const int* kk, const int* rr, int i0, const double* dx, const double* dy, const double* dz,
               const int* J, const Vec3* V, const Vec3* W, const double* rad, const double* mass,
               const ContactHistory* H) {
@@ -87,36 +111,16 @@ struct PairLanes {
       return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), __mmask8(0xff), idx, base, 8);
     };
     auto st = [&](int f, __m512d x) { _mm512_store_pd(&v[f][0], x); };
-    // Lane l's x, y, z from the three doubles at p(l) (a masked load reads
-    // no further, so the last element of an array is safe).
-    struct T3 {
-      __m512d x, y, z;
-    };
-    auto transpose3 = [](auto p) {
-      __m256d q[8];
-      for (int l = 0; l < 8; ++l) q[l] = _mm256_maskz_loadu_pd(__mmask8(0x7), p(l));
-      const __m512d z01 = _mm512_insertf64x4(_mm512_castpd256_pd512(q[0]), q[1], 1);
-      const __m512d z23 = _mm512_insertf64x4(_mm512_castpd256_pd512(q[2]), q[3], 1);
-      const __m512d z45 = _mm512_insertf64x4(_mm512_castpd256_pd512(q[4]), q[5], 1);
-      const __m512d z67 = _mm512_insertf64x4(_mm512_castpd256_pd512(q[6]), q[7], 1);
-      // t0 = (x0 x2 z0 z2 | x1 x3 z1 z3), t1 the same with y; t2, t3 lanes 4-7.
-      const __m512d t0 = _mm512_unpacklo_pd(z01, z23), t1 = _mm512_unpackhi_pd(z01, z23);
-      const __m512d t2 = _mm512_unpacklo_pd(z45, z67), t3 = _mm512_unpackhi_pd(z45, z67);
-      const __m512i ix = _mm512_set_epi64(13, 9, 12, 8, 5, 1, 4, 0);
-      const __m512i iz = _mm512_set_epi64(15, 11, 14, 10, 7, 3, 6, 2);
-      return T3{_mm512_permutex2var_pd(t0, ix, t2), _mm512_permutex2var_pd(t1, ix, t3),
-                _mm512_permutex2var_pd(t0, iz, t2)};
-    };
-    auto put3 = [&](int f0, const T3& t) { st(f0, t.x), st(f0 + 1, t.y), st(f0 + 2, t.z); };
+    auto put3 = [&](int f0, const Lanes3& t) { st(f0, t.x), st(f0 + 1, t.y), st(f0 + 2, t.z); };
     st(dX, _mm512_loadu_pd(dx)), st(dY, _mm512_loadu_pd(dy)), st(dZ, _mm512_loadu_pd(dz));
     st(RI, g(i, rad)), st(RJ, g(j, rad)), st(MI, g(i, mass)), st(MJ, g(j, mass));
-    const T3 vi = transpose3([&](int l) { return &V[il[l]].x; });
-    const T3 vj = transpose3([&](int l) { return &V[jl[l]].x; });
-    put3(VX, T3{_mm512_sub_pd(vi.x, vj.x), _mm512_sub_pd(vi.y, vj.y), _mm512_sub_pd(vi.z, vj.z)});
-    put3(WIX, transpose3([&](int l) { return &W[il[l]].x; }));
-    put3(WJX, transpose3([&](int l) { return &W[jl[l]].x; }));
-    put3(SX, transpose3([&](int l) { return &H[kk[l]].shear.x; }));
-    put3(MX, transpose3([&](int l) { return &H[kk[l]].roll.x; }));
+    const Lanes3 vi = load_lanes3([&](int l) { return &V[il[l]].x; });
+    const Lanes3 vj = load_lanes3([&](int l) { return &V[jl[l]].x; });
+    put3(VX, Lanes3{_mm512_sub_pd(vi.x, vj.x), _mm512_sub_pd(vi.y, vj.y), _mm512_sub_pd(vi.z, vj.z)});
+    put3(WIX, load_lanes3([&](int l) { return &W[il[l]].x; }));
+    put3(WJX, load_lanes3([&](int l) { return &W[jl[l]].x; }));
+    put3(SX, load_lanes3([&](int l) { return &H[kk[l]].shear.x; }));
+    put3(MX, load_lanes3([&](int l) { return &H[kk[l]].roll.x; }));
   }
 #endif
   /// Copies lane 'from' into lanes [from + 1, kPairLanes) (padding a batch).
