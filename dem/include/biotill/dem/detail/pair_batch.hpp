@@ -23,15 +23,16 @@ namespace stdx = std::experimental;
 #define BIOTILL_DEM_PAIR_LANES 8
 #endif
 inline constexpr int kPairLanes = BIOTILL_DEM_PAIR_LANES;
-// PairLanes::gather (AVX-512, 8 lanes); elsewhere the callers use set_pair.
-#if defined(__AVX512F__) && BIOTILL_DEM_PAIR_LANES == 8
+// PairLanes::gather (AVX-512 F + VL for the masked 256-bit loads, 8 lanes);
+// elsewhere the callers use set_pair.
+#if defined(__AVX512F__) && defined(__AVX512VL__) && BIOTILL_DEM_PAIR_LANES == 8
 #define BIOTILL_DEM_PAIR_GATHER 1
 #else
 #define BIOTILL_DEM_PAIR_GATHER 0
 #endif
 // The native ABI where it has kPairLanes lanes (AVX-512: 8): GCC 12 left the
-// fixed-size ABI's masked assignments (where()) as out-of-line calls in the
-// kernel (1 % of a tillage step); the same operations either way.
+// fixed-size ABI's masked assignments (where()) as out-of-line calls, and the
+// kernel took 1.6 times as long; the same operations either way.
 using VD = std::conditional_t<stdx::native_simd<double>::size() == kPairLanes, stdx::native_simd<double>,
                               stdx::fixed_size_simd<double, kPairLanes>>;
 using MD = VD::mask_type;
