@@ -187,8 +187,6 @@ void Simulation::pair_rows_batched() {
   for (int t = 0; t < table_.num_types(); ++t)
     if (type_used_.empty() || type_used_[std::size_t(t)]) single = t, ++nused;
   const bool per_lane = nused != 1;
-  // Gather indices are 32-bit: 3 n and 7 entries must fit.
-  const bool gather_ok = 3.0 * n < 2e9 && 7.0 * double(nl_.num_pairs()) < 2e9;
   PairScratch& s = pair_scratch_[omp_get_thread_num()];
   detail::PairLanes& in = s.in;
   detail::PairLanesOut& out = s.out;
@@ -295,7 +293,7 @@ void Simulation::pair_rows_batched() {
       }
       // 2. The entries within reach in order, kPairLanes at a time.
 #if BIOTILL_DEM_PAIR_GATHER
-      if (!per_lane && gather_ok) {
+      if (!per_lane) {  // (gather indices are particle indices: int like n)
         for (int c = nc; c < ((nc + L - 1) / L) * L; ++c)  // pad: lane copies
           ck[c] = ck[nc - 1], cr[c] = cr[nc - 1], cx[c] = cx[nc - 1], cy[c] = cy[nc - 1], cz[c] = cz[nc - 1];
         for (int c = 0; c < nc; c += L) {

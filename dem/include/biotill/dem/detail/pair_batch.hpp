@@ -97,8 +97,8 @@ struct PairLanes {
   /// i0 + rr[l] (partner J[kk[l]], history H[kk[l]], d = x_i - x_j given in
   /// dx, dy, dz): the same values (vrel by the same IEEE subtraction), one
   /// vector store per field instead of eight scalar ones. Radii and masses by
-  /// AVX-512 gathers, the Vec3s (v, w, shear, roll) by load_lanes3. Gather
-  /// indices are 32-bit: callers keep n below 2^31.
+  /// AVX-512 gathers (32-bit particle indices), the Vec3s (v, w, shear, roll)
+  /// by load_lanes3.
   void gather(const int* kk, const int* rr, int i0, const double* dx, const double* dy, const double* dz,
               const int* J, const Vec3* V, const Vec3* W, const double* rad, const double* mass,
               const ContactHistory* H) {
