@@ -20,4 +20,5 @@ biotill_add_library(studies
     src/candidate_causes.cpp
     src/diagnosis.cpp
     src/diagnosis_report.cpp
+    src/blade_comparison.cpp
   DEPS biotill_tillage biotill_blades biotill_doe biotill_plot biotill_common yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)

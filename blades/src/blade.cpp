@@ -55,6 +55,7 @@ std::vector<ParamDef> it_defs(double R) {
       {"edge_start_radius", "auto", "mm", "start radius ρ0 of the Archimedes-spiral side cutting edge (auto: radius - 130)", {}},
       {"edge_end_radius", "auto", "mm", "end radius of the side cutting edge (auto: radius - 80)", {}},
       {"edge_span", "20", "deg", "polar angle the side cutting edge spans about the shaft axis", {}},
+      {"edge_segments", "80", "", "straight segments sampling the spiral side cutting edge (4..5000)", {}},
       {"bevel", "on", "", "edge bevel (sharpening) of the cutting edges", {"on", "off"}},
       {"bevel_angle_deg", "30", "deg", "angle between the bevel face and the plate face (literature estimate 25-35); 0 = no bevel", {}},
       {"bevel_land_mm", "1", "mm", "edge thickness left at the cutting edge (land); 0 = knife edge", {}},

@@ -35,6 +35,10 @@ ITGeom it_geom(const Params& p, const std::string& what) {
   g.rho0 = p.is_auto("edge_start_radius") ? g.R - 130 : p.num("edge_start_radius");
   g.rho1 = p.is_auto("edge_end_radius") ? g.R - 80 : p.num("edge_end_radius");
   g.span_rad = p.num("edge_span") * kDeg;
+  const double segs = p.num("edge_segments");
+  require(segs >= 4 && segs <= 5000 && segs == std::floor(segs), what, "edge_segments", segs, "",
+          "must be a whole number in 4..5000");
+  g.edge_segments = int(segs);
   g.hole_d = p.num("hole_diameter");
   g.hole_pitch = p.num("hole_pitch");
   g.hole_offset = p.num("hole_offset");
@@ -109,7 +113,7 @@ Layout it_layout(const ITGeom& g, double d, const std::vector<Point2>* edge) {
   } else {
     // Archimedes spiral ρ = ρ0 + kθ, θ in [0, span], ψ = ψ0 + θ (seed 000: the
     // IT blade's side cutting edge).
-    const int n = 80;
+    const int n = g.edge_segments;
     const double k = (g.rho1 - g.rho0) / g.span_rad;
     for (int i = 0; i <= n; ++i) {
       const double th = g.span_rad * i / n;

@@ -55,6 +55,7 @@ void require(bool ok, const std::string& what, const std::string& key, double v,
 /// The IT blade's blank (also the bionic blade's, with `edge` replacing the
 /// Archimedes spiral between its start and end points).
 struct ITGeom {
+  int edge_segments = 80;  // straight segments of the spiral side cutting edge
   double R, width, handle_width, handle_length, t, beta, r, h, rho0, rho1, span_rad, hole_d, hole_pitch, hole_offset,
       step_deg;
   // Edge bevel: mask 0 = none; w = (t - land) / tan(angle).

@@ -31,6 +31,7 @@ struct CalibArgs {
   bool no_cache = false;
   int threads = 1;
   std::uint64_t seed = 1;
+  std::map<std::string, std::string> settle;
 };
 
 std::filesystem::path bed_cache(const CalibArgs& a) { return bed_cache_dir(a.cache, a.no_cache); }
@@ -55,6 +56,8 @@ int run_chisel(const CalibArgs& a, const tillage::SoilPreset& preset) {
   bs.size = a.bin.empty() ? tillage::chisel_bin(preset) : parse_bin_mm(a.bin);
   bs.seed = a.seed;
   bs.threads = a.threads;
+  bs.settle = settle_from_options(a.settle);
+  bs.progress = bed_progress_printer(bs.settle);
   tillage::ChiselSpec cs;
   cs.depth = a.depth_mm * 1e-3;
   cs.speed = a.speed;
@@ -160,6 +163,7 @@ Runner setup_calib(CLI::App& sub) {
                  "(default 2)")
       ->delimiter(',');
   sub.add_option("--seed", a->seed, "Seed of the particle insertion")->capture_default_str();
+  add_settle_options(sub, a->settle);
   sub.add_option("--threads", a->threads, "OpenMP threads (results do not depend on it)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -36,6 +36,7 @@ struct CalibrateArgs {
   double rpm = 240;
   bool depth_given = false, speed_given = false;
   EngineArgs engine;
+  std::map<std::string, std::string> settle;
 };
 
 int run(const CalibrateArgs& a) {
@@ -55,6 +56,7 @@ int run(const CalibrateArgs& a) {
     o.steady = a.steady_mm * 1e-3;
     o.seed = a.seed;
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
+    o.settle = settle_from_options(a.settle);
     test = studies::chisel_test(o);
   } else if (a.test == "rotary") {
     studies::RotaryTestOptions o;
@@ -68,6 +70,7 @@ int run(const CalibrateArgs& a) {
     o.speed = a.speed_given ? a.speed : 0.5;
     o.seed = a.seed;
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
+    o.settle = settle_from_options(a.settle);
     o.engine.name = a.engine.engine;
     o.engine.np = a.engine.np;
     if (!a.out.empty()) o.engine.case_dir = std::filesystem::path(a.out) / "liggghts";
@@ -156,6 +159,7 @@ Runner setup(CLI::App& sub) {
       ->check(CLI::PositiveNumber);
   sub.add_option("--cache", a->cache, "Folder of cached job results (default OUT/jobs)");
   sub.add_option("--bed-cache", a->bed_cache, "chisel: folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
+  add_settle_options(sub, a->settle);
   sub.add_flag("--no-cache", a->no_cache, "Neither read nor write job results or beds");
   sub.add_option("--alpha", a->alpha, "Significance level of the screening t test")->capture_default_str();
   sub.add_option("--max-factors", a->max_factors, "Most significant factors carried into ascent and CCD (seed 000: 5; 5 factors = a 47-run CCD)")

@@ -35,6 +35,7 @@ struct TillArgs {
   int threads = 1, wall_slots = 16, blade_count = 1, per_flange = 1, steady = 1, vtk_frames = 20;
   std::uint64_t seed = 1;
   EngineArgs engine;
+  std::map<std::string, std::string> settle;
 };
 
 Runner setup_till(CLI::App& sub) {
@@ -82,6 +83,7 @@ Runner setup_till(CLI::App& sub) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   add_engine_options(sub, a->engine);
+  add_settle_options(sub, a->settle);
   sub.add_option("--out", a->out,
                  "Output folder: timeseries.csv, torque_vs_angle.csv, disturbed_profiles.csv, blade_wear.csv, "
                  "summary.json, PNG plots, vtk/; liggghts/ with --engine liggghts (required, here or in the deck)");
@@ -95,6 +97,8 @@ Runner setup_till(CLI::App& sub) {
     if (!a->bin.empty()) bs.size = parse_bin_mm(a->bin);
     bs.seed = a->seed;
     bs.threads = a->threads;
+    bs.settle = settle_from_options(a->settle);
+    bs.progress = bed_progress_printer(bs.settle);
     tillage::RotarySpec rs;
     // Blade types get the DEM mesh settings (no bevel, coarser bend facets,
     // docs/tillage.md); a mesh file is used as it is.

@@ -14,9 +14,13 @@ std::string duration_text(double s) {
 }
 
 void print_job_progress(const studies::Progress& p) {
-  if (p.done != p.total && p.elapsed_s < 2 && p.done % 10 != 0) return;
-  info(fmt::format("  {}/{} jobs ({} computed, {} cached), {:.2g} jobs/s, ETA {} [{}]", p.done, p.total, p.computed,
-                   p.cached, p.rate_per_s, duration_text(p.eta_s), p.last));
+  static std::size_t failures_shown = 0;
+  const bool new_failure = p.failed > 0 && p.failed != failures_shown;
+  failures_shown = p.failed;
+  if (!new_failure && p.done != p.total && p.elapsed_s < 2 && p.done % 10 != 0) return;
+  info(fmt::format("  {}/{} jobs ({} computed, {} cached, {} failed), {:.2g} jobs/s, ETA {} [{}{}]", p.done, p.total,
+                   p.computed, p.cached, p.failed, p.rate_per_s, duration_text(p.eta_s), p.last,
+                   new_failure ? " failed; no further jobs are started" : ""));
 }
 
 }  // namespace biotill::cli

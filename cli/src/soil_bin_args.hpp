@@ -1,9 +1,13 @@
 #pragma once
 // Soil-bin options shared by `biotill till` and `biotill calib-test`.
+#include <CLI/CLI.hpp>
+
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "biotill/tillage/presets.hpp"
+#include "biotill/tillage/soil_bin.hpp"
 
 namespace biotill::cli {
 
@@ -15,5 +19,16 @@ tillage::BinSize parse_bin_mm(const std::string& s);
 /// $XDG_CACHE_HOME/biotill/beds, ~/.cache/biotill/beds or the temp folder;
 /// empty (no cache) with no_cache.
 std::filesystem::path bed_cache_dir(const std::string& explicit_dir, bool no_cache);
+
+/// The settle settings of bed preparation as options --settle-mode,
+/// --settle-time, ... (tillage::settle_keys(): the same names as the deck
+/// keys); texts given land in `texts` by key.
+void add_settle_options(CLI::App& sub, std::map<std::string, std::string>& texts);
+/// Criteria from the texts (defaults for the rest); InputError naming the
+/// option, value, unit and range.
+tillage::SettleCriteria settle_from_options(const std::map<std::string, std::string>& texts);
+/// One progress line per settle check on stderr (info()), at most every 2 s
+/// of wall time and at the end of each stage.
+std::function<void(const tillage::BedProgress&)> bed_progress_printer(const tillage::SettleCriteria& c);
 
 }  // namespace biotill::cli

@@ -130,6 +130,42 @@ MeshWall::MeshWall(std::vector<Vec3> vertices, std::vector<std::array<int, 3>> t
     cop_off_[t + 1] = cop_off_[t] + int(s.size());
   }
   for (auto& c : cop) cop_list_.insert(cop_list_.end(), c.begin(), c.end());
+
+  fan_off_.assign(nv + 1, 0);
+  for (int v = 0; v < nv; ++v) fan_off_[v + 1] = fan_off_[v] + int(node_tris[v].size());
+  fan_list_.reserve(std::size_t(fan_off_[nv]));
+  for (const auto& f : node_tris) fan_list_.insert(fan_list_.end(), f.begin(), f.end());
+}
+
+bool MeshWall::node_neighbours(int t, int s) const {
+  for (int a : tris_[t])
+    for (int b : tris_[s])
+      if (a == b) return true;
+  return false;
+}
+
+bool MeshWall::is_local_minimum(int t, TriFeature f, Vec3 p, double d2) const {
+  int v0 = -1, v1 = -1;  // the edge (v0, v1) or the vertex v0 the closest point lies on
+  switch (f) {
+    case TriFeature::face: return true;
+    case TriFeature::edge0: v0 = tris_[t][0]; v1 = tris_[t][1]; break;
+    case TriFeature::edge1: v0 = tris_[t][1]; v1 = tris_[t][2]; break;
+    case TriFeature::edge2: v0 = tris_[t][2]; v1 = tris_[t][0]; break;
+    case TriFeature::vertex0: v0 = tris_[t][0]; break;
+    case TriFeature::vertex1: v0 = tris_[t][1]; break;
+    case TriFeature::vertex2: v0 = tris_[t][2]; break;
+  }
+  // Relative tolerance: a neighbour whose closest point is the same edge or
+  // vertex point gives the same distance up to round-off.
+  const double limit = d2 * (1 - 1e-9);
+  for (int q = fan_off_[v0]; q < fan_off_[v0 + 1]; ++q) {
+    const int s = fan_list_[q];
+    if (s == t) continue;
+    const auto& u = tris_[s];
+    if (v1 >= 0 && u[0] != v1 && u[1] != v1 && u[2] != v1) continue;  // does not use the edge
+    if (closest_on_triangle(p, verts_[u[0]], verts_[u[1]], verts_[u[2]], 0.0).dist2 < limit) return false;
+  }
+  return true;
 }
 
 bool MeshWall::coplanar_neighbours(int t, int s) const {

@@ -58,6 +58,10 @@ void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
     sf[nnew] = {res.f, res.ti};
     ++nnew;
   }
+  // Old slots carried on or handed over (bit q: old[q]); a new contact takes
+  // the history of an unused old one on a neighbouring triangle.
+  std::uint64_t used = 0;
+  static_assert(kMaxWallSlots <= 64, "used is a 64-bit mask of old slots");
   // Persisting contacts first so that they win the coplanar rejection (§5 item 4).
   for (int pass = 0; pass < 2; ++pass) {
     for (int c = c0; c < c1; ++c) {
@@ -82,6 +86,9 @@ void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
         case TriFeature::vertex1: if (!mw.corner_active(t, 1)) continue; break;
         case TriFeature::vertex2: if (!mw.corner_active(t, 2)) continue; break;
       }
+      // One contact per smooth patch: an edge or vertex point that a
+      // neighbouring triangle undercuts is not where the particle touches.
+      if (hit.feature != TriFeature::face && !mw.is_local_minimum(t, hit.feature, xi, hit.dist2)) continue;
       ContactHistory h = o ? o->h : ContactHistory{};
       if (hit.feature == TriFeature::face) {
         bool rejected = false;
@@ -90,14 +97,29 @@ void Simulation::wall_contacts(int i, WallSlot* out, int& nnew) {
           if ((k2 >> 32) - 1 == m && mw.coplanar_neighbours(t, int(k2 & 0xffffffff))) rejected = true;
         }
         if (rejected) continue;
-        if (!o) {  // hand-over from a coplanar neighbour that had the contact last step
+      }
+      if (o) {
+        used |= std::uint64_t(1) << (o - old);
+      } else {
+        // Hand-over: the contact moved to a neighbouring triangle (a coplanar
+        // face first, then any triangle sharing a vertex, as along a finely
+        // sampled edge), whose old slot no contact carried on.
+        int from = -1;
+        for (int pass2 = 0; pass2 < 2 && from < 0; ++pass2)
           for (int q = 0; q < nold; ++q) {
+            if (used >> q & 1) continue;
             const std::int64_t k2 = old[q].key;
-            if ((k2 >> 32) - 1 == m && mw.coplanar_neighbours(t, int(k2 & 0xffffffff))) {
-              h = old[q].h;
+            if (k2 < np || (k2 >> 32) - 1 != m) continue;
+            const int s2 = int(k2 & 0xffffffff);
+            if (pass2 == 0 ? (hit.feature == TriFeature::face && mw.coplanar_neighbours(t, s2))
+                           : mw.node_neighbours(t, s2)) {
+              from = q;
               break;
             }
           }
+        if (from >= 0) {
+          h = old[from].h;
+          used |= std::uint64_t(1) << from;
         }
       }
       const double d = std::sqrt(hit.dist2);

@@ -24,9 +24,9 @@ tillage::SoilBed BedPool::get(const tillage::BinSpec& spec) {
     try {
       mine.set_value(tillage::prepare_bed(spec, dir_));
     } catch (...) {
+      // Kept: preparation is deterministic, so every later job of this bed
+      // gets the same error at once instead of preparing it again.
       mine.set_exception(std::current_exception());
-      std::lock_guard<std::mutex> lock(mu_);
-      beds_.erase(key);  // a later job may try again
     }
   }
   return f.get();

@@ -68,7 +68,14 @@ std::string fmt_bin(const tillage::BinSize& b) {
 
 }  // namespace
 
-const std::vector<DeckKey>& diagnosis_deck_keys() { return kDeckKeys; }
+const std::vector<DeckKey>& diagnosis_deck_keys() {
+  static const std::vector<DeckKey> keys = [] {
+    std::vector<DeckKey> k = kDeckKeys;
+    for (const auto& s : tillage::settle_keys()) k.push_back({s.key, s.unit, s.doc});
+    return k;
+  }();
+  return keys;
+}
 const std::map<std::string, std::string>& response_units() { return kResponses; }
 
 DiagnosisDeck read_diagnosis_deck(const std::filesystem::path& path) {
@@ -83,7 +90,7 @@ DiagnosisDeck read_diagnosis_deck(const std::filesystem::path& path) {
   DiagnosisDeck d;
   d.source = path;
   std::vector<std::string> valid;
-  for (const auto& k : kDeckKeys) valid.push_back(k.key);
+  for (const auto& k : diagnosis_deck_keys()) valid.push_back(k.key);
   auto resolve = [&](const std::string& v) {
     const auto rel = path.parent_path() / v;
     return std::filesystem::path(v).is_relative() && std::filesystem::exists(rel) ? rel.string() : v;
@@ -110,6 +117,7 @@ DiagnosisDeck read_diagnosis_deck(const std::filesystem::path& path) {
       else if (key == "bin") d.bin = tillage::parse_bin_size_mm(text, "bin");
       else if (key == "radius-scale") d.radius_scale = scalar<double>(kv.second, at);
       else if (key == "seed") d.seed = scalar<std::uint64_t>(kv.second, at);
+      else if (key.rfind("settle-", 0) == 0) tillage::set_settle_key(d.settle, key, text);
       else if (key == "steady-revolutions") d.steady_revolutions = scalar<int>(kv.second, at);
       else if (key == "wall-slots") d.wall_slots = scalar<int>(kv.second, at);
       else if (key == "roller-layout") d.roller_layout = text;
@@ -150,6 +158,7 @@ std::string deck_yaml(const DiagnosisDeck& d, const ModelExtensions& ext, const 
   if (d.bin) o << "bin: " << fmt_bin(*d.bin) << "        # mm\n";
   o << fmt::format("radius-scale: {:g}\nseed: {}\nsteady-revolutions: {}\nwall-slots: {}\nroller-layout: {}\n",
                    d.radius_scale, d.seed, d.steady_revolutions, d.wall_slots, d.roller_layout);
+  for (const auto& l : tillage::settle_deck_lines(d.settle)) o << l << "\n";
   o << fmt::format("rpm: {:g}\nspeed: {:g}\ndepth: {:g}\nblades: {}\n", d.rpm, d.speed, d.depth_mm, d.blades);
   if (d.engine.liggghts()) o << fmt::format("engine: liggghts\nnp: {}\n", d.engine.np);
   for (const auto& l : ext.deck_lines()) o << l << "\n";
@@ -273,6 +282,7 @@ tillage::BinSpec ConditionSimulator::bin_spec() const {
   bs.size = bin_;
   bs.radius_scale = deck_.radius_scale;
   bs.seed = deck_.seed;
+  bs.settle = deck_.settle;
   return bs;
 }
 

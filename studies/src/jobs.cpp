@@ -131,6 +131,7 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
     ++pr.done;
     if (kind == cached) ++pr.cached, ++stats_.cached;
     if (kind == computed) ++pr.computed, ++stats_.computed, stats_.compute_seconds += seconds;
+    if (kind == failed) ++pr.failed;
     pr.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
     pr.rate_per_s = pr.computed > 0 && pr.elapsed_s > 0 ? pr.computed / pr.elapsed_s : 0;
     pr.eta_s = pr.rate_per_s > 0 ? (pr.total - pr.done) / pr.rate_per_s : (pr.done == pr.total ? 0 : -1);
@@ -156,9 +157,16 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
   std::mutex qmu;
   // The first queued job whose set-up is not being built by another worker;
   // the first one when every job left waits for one.
+  bool stopped = false;  // a job failed and stop_on_failure: start no more
   auto take = [&](std::size_t& q) {
     std::lock_guard<std::mutex> lock(qmu);
     if (queue.empty()) return false;
+    if (stopped) {
+      std::lock_guard<std::mutex> l2(mu);
+      pr.skipped = queue.size();
+      queue.clear();
+      return false;
+    }
     auto it = std::find_if(queue.begin(), queue.end(),
                            [&](std::size_t c) { return p.keys[c].empty() || !building.count(p.keys[c]); });
     if (it == queue.end()) it = queue.begin();
@@ -181,6 +189,10 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
         report(job, computed, sec);
       } catch (...) {
         error[i] = std::current_exception();
+        if (opt_.stop_on_failure) {
+          std::lock_guard<std::mutex> lock(qmu);
+          stopped = true;
+        }
         report(job, failed, 0);
       }
       if (p.builds[q]) {

@@ -166,6 +166,7 @@ VirtualTest chisel_test(const ChiselTestOptions& opt) {
   base.size = opt.bin ? *opt.bin : tillage::chisel_bin(preset);
   base.seed = opt.seed;
   base.threads = 1;
+  base.settle = opt.settle;
   tillage::ChiselSpec cs;
   cs.depth = opt.depth;
   cs.speed = opt.speed;
@@ -226,6 +227,7 @@ VirtualTest rotary_test(const RotaryTestOptions& opt) {
   base.size = opt.bin ? *opt.bin : preset.bin;
   base.seed = opt.seed;
   base.threads = 1;
+  base.settle = opt.settle;
   tillage::RotarySpec rs;
   const bool file = std::filesystem::exists(opt.blade);
   rs.blade_mm = tillage::blade_mesh(opt.blade, file ? std::vector<std::string>{} : tillage::dem_blade_settings());

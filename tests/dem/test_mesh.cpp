@@ -137,3 +137,99 @@ TEST(DemMesh, RotationMovesVerticesAndVelocity) {
   const Vec3 v = m.velocity_at({0, 0.1, 0});
   EXPECT_NEAR(v.x, -M_PI / 2 * 0.1, 1e-12);
 }
+
+namespace {
+// Force on a sphere of radius R held at `at` (at rest, no gravity) from
+// whatever walls `build` adds; one step, so the overlap is the placed one.
+template <class Build>
+Vec3 static_force(Build build, Vec3 at, int* contacts = nullptr) {
+  SimulationConfig c = cfg();
+  c.wall_slots = 32;
+  Simulation sim(table(spec(0.5)), c);
+  build(sim);
+  sim.add_sphere(at, R, 0);
+  sim.step();
+  if (contacts) *contacts = int(sim.num_contacts());
+  return sim.mesh(0).force();
+}
+// Sphere-plane reference force at overlap delta (the analytic wall contact).
+double plane_force(double delta) {
+  SimulationConfig c = cfg();
+  Simulation sim(table(spec(0.5)), c);
+  sim.add_plane({{0, 0, 0}, {0, 0, 1}, 0, {}});
+  sim.add_sphere({0, 0, R - delta}, R, 0);
+  sim.step();
+  return norm(sim.plane_force(0));
+}
+// Closed disc (regular n-gon prism) of radius rd and thickness th about the
+// z axis, mid-plane z = 0: a finely sampled convex rim for n large.
+MeshWall disc(double rd, double th, int n) {
+  std::vector<Vec3> v{{0, 0, th / 2}, {0, 0, -th / 2}};
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * k / n;
+    v.push_back({rd * std::cos(a), rd * std::sin(a), th / 2});
+    v.push_back({rd * std::cos(a), rd * std::sin(a), -th / 2});
+  }
+  std::vector<std::array<int, 3>> t;
+  for (int k = 0; k < n; ++k) {
+    const int a = 2 + 2 * k, b = 2 + 2 * ((k + 1) % n);
+    t.push_back({0, a, b});
+    t.push_back({1, b + 1, a + 1});
+    t.push_back({a, a + 1, b + 1});
+    t.push_back({a, b + 1, b});
+  }
+  return MeshWall(v, t, 0);
+}
+}  // namespace
+
+TEST(DemMesh, PlaneForceDoesNotDependOnTheTriangulation) {
+  // 2, 8 and 32 triangles (1x, 4x, 16x); sphere over a face, an interior
+  // edge of the finer grids and a node of the finest.
+  const double delta = 0.02 * R, ref = plane_force(delta);
+  const double L = 0.02;
+  for (const Vec3 at : {Vec3{0.0031, -0.0047, R - delta}, Vec3{0.0, 0.0033, R - delta}, Vec3{0.01, 0.01, R - delta}})
+    for (int n : {1, 2, 4}) {
+      int nc = 0;
+      const Vec3 f = static_force([&](Simulation& s) { s.add_mesh(floor_mesh(L, n, 0)); }, at, &nc);
+      EXPECT_NEAR(-f.z, ref, 0.01 * ref) << "grid " << n << " at " << at.x << "," << at.y;
+      EXPECT_EQ(nc, 1) << "grid " << n << " at " << at.x << "," << at.y;
+    }
+}
+
+TEST(DemMesh, FinelySampledConvexEdgeGivesTheAnalyticEdgeForce) {
+  // A 50 mm disc rim sampled every 0.25 mm (1256 segments, 16 per particle
+  // diameter of 8 mm) touched at 45 degrees on its top edge and radially on
+  // its side: one contact each, with the force of the true circular edge at
+  // the same overlap (the chords lie inside the circle by at most 1.6e-7 m,
+  // 0.2 % of the overlap).
+  const double rd = 0.05, th = 0.002, delta = 0.02 * R, ref = plane_force(delta);
+  const int n = 1256;
+  for (double phi : {0.3, 0.3 + M_PI / n}) {  // over a rim vertex's neighbourhood and mid-segment
+    const Vec3 radial{std::cos(phi), std::sin(phi), 0};
+    const double s = (R - delta) / std::sqrt(2.0);
+    int nc = 0;
+    const Vec3 at_edge = (rd + s) * radial + Vec3{0, 0, th / 2 + s};
+    const Vec3 f = static_force([&](Simulation& sim) { sim.add_mesh(disc(rd, th, n)); }, at_edge, &nc);
+    EXPECT_NEAR(norm(f), ref, 0.02 * ref) << "edge, phi " << phi;
+    EXPECT_EQ(nc, 1) << "edge, phi " << phi;
+    const Vec3 at_side = (rd + R - delta) * radial;
+    const Vec3 g = static_force([&](Simulation& sim) { sim.add_mesh(disc(rd, th, n)); }, at_side, &nc);
+    EXPECT_NEAR(norm(g), ref, 0.02 * ref) << "side, phi " << phi;
+    EXPECT_EQ(nc, 1) << "side, phi " << phi;
+  }
+}
+
+TEST(DemMesh, ConcaveCornerKeepsBothFaces) {
+  // A sphere pressed into the inside corner of an L (two perpendicular
+  // plates of one mesh) touches both faces: two contacts, each the plane force.
+  const double delta = 0.02 * R, ref = plane_force(delta);
+  std::vector<Vec3> v{{-0.02, -0.02, 0}, {0.02, -0.02, 0}, {0.02, 0.02, 0}, {-0.02, 0.02, 0},
+                      {0.02, -0.02, 0.04}, {0.02, 0.02, 0.04}};
+  std::vector<std::array<int, 3>> t{{0, 1, 2}, {0, 2, 3}, {1, 4, 5}, {1, 5, 2}};
+  int nc = 0;
+  const Vec3 f = static_force([&](Simulation& s) { s.add_mesh(MeshWall(v, t, 0)); },
+                              {0.02 - (R - delta), 0.003, R - delta}, &nc);
+  EXPECT_EQ(nc, 2);
+  EXPECT_NEAR(-f.z, ref, 0.01 * ref);
+  EXPECT_NEAR(f.x, ref, 0.01 * ref);
+}

@@ -209,3 +209,90 @@ TEST(TillageBin, FillByCount) {
   s.count = -1;
   EXPECT_THROW(prepare_bed(s), InputError);
 }
+
+TEST(TillageBin, SettleKeysParseAndRefuseBadValues) {
+  SettleCriteria c;
+  set_settle_key(c, "settle-mode", "time");
+  set_settle_key(c, "settle-time", "0.75");
+  set_settle_key(c, "settle-speed-percentile", "95");
+  set_settle_key(c, "settle-max-rms-speed", "0.01");
+  EXPECT_EQ(c.mode, SettleCriteria::Mode::time);
+  EXPECT_DOUBLE_EQ(c.time, 0.75);
+  EXPECT_DOUBLE_EQ(c.speed_percentile, 95);
+  EXPECT_DOUBLE_EQ(c.max_rms_speed, 0.01);
+  const auto lines = settle_deck_lines(c);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0], "settle-mode: time");
+  auto message = [&](const std::string& k, const std::string& v) {
+    try {
+      set_settle_key(c, k, v);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("settle-mode", "calm"), "settle-mode = 'calm': must be kinetic, contacts or time");
+  EXPECT_EQ(message("settle-max-time", "-1"), "settle-max-time = '-1' s: must be a number in (0, 10000]");
+  EXPECT_EQ(message("settle-speed-percentile", "101"),
+            "settle-speed-percentile = '101' %: must be a number in (0, 100]");
+  EXPECT_EQ(message("settle-max-speed", "nan"), "settle-max-speed = 'nan' m/s: must be a number in (0, 100]");
+  EXPECT_EQ(message("settle-time", "1s"), "settle-time = '1s' s: must be a number in (0, 10000]");
+  EXPECT_EQ(message("settle-speed", "1"), "'settle-speed' is not a settle setting");
+  // Every key is documented with its unit.
+  for (const auto& k : settle_keys()) {
+    EXPECT_FALSE(k.doc.empty()) << k.key;
+    EXPECT_FALSE(k.unit.empty()) << k.key;
+  }
+}
+
+TEST(TillageBin, PercentileCriterionIgnoresAFewRattlersAndReportsProgress) {
+  // The bed counts as settled though its fastest particle may be faster than
+  // the limit: the test is on the 99th percentile and the RMS speed.
+  BinSpec s = tiny();
+  s.seed = 11;
+  std::vector<BedProgress> seen;
+  s.progress = [&](const BedProgress& p) { seen.push_back(p); };
+  const SoilBed bed = prepare_bed(s);
+  ASSERT_GE(seen.size(), 3u);
+  EXPECT_EQ(seen.front().stage, "settling");
+  EXPECT_EQ(seen.back().stage, "settling after trimming");
+  const BedProgress& last = seen.back();
+  EXPECT_LT(last.speed_percentile, s.settle.max_speed);
+  EXPECT_LT(last.rms_speed, s.settle.max_rms_speed);
+  EXPECT_GT(last.particle_steps_per_s, 0.0);
+  EXPECT_GE(last.eta_s, 0.0);
+  EXPECT_EQ(last.particles, bed.particles.size());
+  EXPECT_FALSE(bed_progress_line(last, s.settle).empty());
+  // The progress callback is not part of the key.
+  BinSpec quiet = s;
+  quiet.progress = nullptr;
+  EXPECT_EQ(bed_key(quiet), bed_key(s));
+}
+
+TEST(TillageBin, FixedTimeSettleRunsExactlyItsTime) {
+  BinSpec s = tiny();
+  s.settle.mode = SettleCriteria::Mode::time;
+  s.settle.time = 0.4;
+  const SoilBed bed = prepare_bed(s);
+  // 0.4 s, then a fifth of it after trimming, to within one step each.
+  EXPECT_NEAR(bed.settle_time, 0.48, 2 * bed.dt);
+  double top = 0;
+  for (const auto& q : bed.particles) top = std::max(top, q.x.z + q.radius);
+  EXPECT_LE(top, 0.08 + 1e-12);
+  EXPECT_GT(bed.particles.size(), 200u);
+}
+
+TEST(TillageBin, NotSettledMessageNamesTheCriteriaAndTheirKeys) {
+  BinSpec s = tiny();
+  s.settle.min_time = 0.0;
+  s.settle.max_time = 0.04;
+  try {
+    prepare_bed(s);
+    FAIL() << "settled in 0.04 s";
+  } catch (const NumericalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("not settled after 0.04"), std::string::npos) << m;
+    EXPECT_NE(m.find("99th-percentile speed"), std::string::npos) << m;
+    EXPECT_NE(m.find("raise settle-max-time"), std::string::npos) << m;
+  }
+}

@@ -15,7 +15,7 @@ namespace biotill::tillage {
 
 namespace {
 // Bump when the preparation procedure or the engine changes results.
-constexpr const char* kEngineVersion = "biotill-dem-0.1.0/bed-1";
+constexpr const char* kEngineVersion = "biotill-dem-0.1.0/bed-2";
 constexpr char kMagic[8] = {'B', 'T', 'B', 'E', 'D', '0', '0', '1'};
 
 void spec_text(std::ostream& o, const dem::ContactModelSpec& s) {
@@ -73,8 +73,8 @@ std::string bed_key_text(const BinSpec& spec) {
   o << spec.radius_scale << ' ' << spec.seed << ' ' << spec.overfill << ' ' << spec.count << ' ' << spec.insert_solid_fraction << ' '
     << spec.default_solid_fraction << ' ' << spec.dt_fraction << '\n';
   const auto& c = spec.settle;
-  o << int(c.mode) << ' ' << c.check_interval << ' ' << c.min_time << ' ' << c.max_time << ' ' << c.max_speed << ' '
-    << c.max_kinetic_energy << ' ' << c.contact_rise << '\n';
+  o << int(c.mode) << ' ' << c.check_interval << ' ' << c.min_time << ' ' << c.max_time << ' ' << c.time << ' '
+    << c.speed_percentile << ' ' << c.max_speed << ' ' << c.max_rms_speed << ' ' << c.contact_rise << '\n';
   return o.str();  // threads are not part of it: results do not depend on them
 }
 

@@ -5,7 +5,10 @@
 // top lies above the surface in the stored bed.
 #include "biotill/tillage/soil_bin.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -49,31 +52,77 @@ void validate_spec(const BinSpec& s) {
         s.default_solid_fraction, "must be in (0, 0.74)");
   check(s.dt_fraction > 0 && s.dt_fraction <= 1, "dt_fraction", s.dt_fraction, "must be in (0, 1]");
   const auto& c = s.settle;
-  check(c.check_interval > 0, "settle.check_interval", c.check_interval, "must be > 0 s");
-  check(c.min_time >= 0, "settle.min_time", c.min_time, "must be >= 0 s");
-  check(c.max_time > c.min_time, "settle.max_time", c.max_time, "must exceed settle.min_time");
-  check(c.max_speed > 0, "settle.max_speed", c.max_speed, "must be > 0 m/s");
-  check(c.max_kinetic_energy > 0, "settle.max_kinetic_energy", c.max_kinetic_energy, "must be > 0 J");
-  check(c.contact_rise >= 0, "settle.contact_rise", c.contact_rise, "must be >= 0");
+  auto finite = [](double v) { return std::isfinite(v); };
+  check(finite(c.check_interval) && c.check_interval > 0, "settle-check-interval", c.check_interval, "s must be > 0");
+  check(finite(c.min_time) && c.min_time >= 0, "settle-min-time", c.min_time, "s must be >= 0");
+  check(finite(c.max_time) && c.max_time > c.min_time, "settle-max-time", c.max_time,
+        "s must exceed settle-min-time = " + std::to_string(c.min_time) + " s");
+  check(finite(c.time) && c.time > 0, "settle-time", c.time, "s must be > 0");
+  check(finite(c.speed_percentile) && c.speed_percentile > 0 && c.speed_percentile <= 100, "settle-speed-percentile",
+        c.speed_percentile, "% must be in (0, 100]");
+  check(finite(c.max_speed) && c.max_speed > 0, "settle-max-speed", c.max_speed, "m/s must be > 0");
+  check(finite(c.max_rms_speed) && c.max_rms_speed > 0, "settle-max-rms-speed", c.max_rms_speed, "m/s must be > 0");
+  check(finite(c.contact_rise) && c.contact_rise >= 0, "settle-contact-rise", c.contact_rise, "must be >= 0");
 }
 
-// Runs until the criteria hold; returns the simulated time.
-double settle(dem::Simulation& sim, const SettleCriteria& c, const std::string& stage) {
+using Clock = std::chrono::steady_clock;
+
+// The q-th percentile (0 < q <= 100) of the particle speeds, by selection.
+double speed_percentile(const dem::Particles& p, double q, std::vector<double>& buf) {
+  const std::size_t n = p.size();
+  if (n == 0) return 0;
+  buf.resize(n);
+  for (std::size_t i = 0; i < n; ++i) buf[i] = dot(p.v[i], p.v[i]);
+  const std::size_t rank = std::max<std::size_t>(1, std::size_t(std::ceil(q / 100.0 * double(n))));
+  const std::size_t k = std::min(n - 1, rank - 1);
+  std::nth_element(buf.begin(), buf.begin() + std::ptrdiff_t(k), buf.end());
+  return std::sqrt(buf[k]);
+}
+
+// Runs until the criteria hold (or, Mode::time, for c.time); returns the
+// simulated time.
+double settle(dem::Simulation& sim, const SettleCriteria& c, const std::string& stage,
+              const std::function<void(const BedProgress&)>& progress) {
+  const bool fixed = c.mode == SettleCriteria::Mode::time;
+  const double end = fixed ? c.time : c.max_time;
   const long k = std::max(1L, long(std::lround(c.check_interval / sim.dt())));
+  const long total = std::max(1L, long(std::lround(end / sim.dt())));
   const double t0 = sim.time();
+  const long s0 = sim.steps_done();
+  const auto w0 = Clock::now();
   std::size_t last_contacts = 0;
   bool have_last = false;
+  std::vector<double> buf;
+  double mass = 0;
+  for (double m : sim.particles().mass) mass += m;
   while (true) {
-    sim.run(k);
+    sim.run(std::min(k, total - (sim.steps_done() - s0)));
+    const long done = sim.steps_done() - s0;
     const double t = sim.time() - t0;
     const auto& p = sim.particles();
-    double vmax2 = 0;
-    for (const auto& v : p.v) vmax2 = std::max(vmax2, dot(v, v));
+    const double vq = speed_percentile(p, c.speed_percentile, buf);
+    const double vrms = mass > 0 ? std::sqrt(2 * sim.kinetic_energy() / mass) : 0.0;
     const std::size_t contacts = sim.num_contacts();
+    if (progress) {
+      BedProgress bp;
+      bp.stage = stage;
+      bp.particles = p.size();
+      bp.time = t;
+      bp.end_time = end;
+      bp.speed_percentile = vq;
+      bp.rms_speed = vrms;
+      bp.contacts = contacts;
+      const double wall = std::chrono::duration<double>(Clock::now() - w0).count();
+      bp.particle_steps_per_s = wall > 0 ? double(done) * double(p.size()) / wall : 0;
+      bp.eta_s = done > 0 ? wall / double(done) * double(total - done) : -1;
+      progress(bp);
+    }
     bool ok = false;
-    if (t >= c.min_time) {
+    if (fixed) {
+      ok = done >= total;
+    } else if (t >= c.min_time) {
       if (c.mode == SettleCriteria::Mode::kinetic) {
-        ok = std::sqrt(vmax2) < c.max_speed && sim.kinetic_energy() < c.max_kinetic_energy;
+        ok = vq < c.max_speed && vrms < c.max_rms_speed;
       } else {
         // A bed resting under gravity has more contacts than particles; the
         // free-fall start (no contacts, no rise) must not count as settled.
@@ -81,11 +130,13 @@ double settle(dem::Simulation& sim, const SettleCriteria& c, const std::string& 
       }
     }
     if (ok) return t;
-    if (t >= c.max_time)
-      throw NumericalError("soil bin " + stage + ": not settled after " + std::to_string(t) +
-                           " s (max speed " + std::to_string(std::sqrt(vmax2)) + " m/s, kinetic energy " +
-                           std::to_string(sim.kinetic_energy()) + " J, " + std::to_string(contacts) +
-                           " contacts); raise settle.max_time");
+    if (done >= total)
+      throw NumericalError(fmt::format(
+          "soil bin {}: not settled after {:.4g} s ({} speed {:.3g} m/s against settle-max-speed {:.3g} m/s, RMS "
+          "speed {:.3g} m/s against settle-max-rms-speed {:.3g} m/s, {} contacts); raise settle-max-time, relax "
+          "those, or use settle-mode time",
+          stage, t, fmt::format("{:g}th-percentile", c.speed_percentile), vq, c.max_speed, vrms, c.max_rms_speed,
+          contacts));
     last_contacts = contacts;
     have_last = true;
   }
@@ -209,6 +260,114 @@ std::vector<BedParticle> fill(const BinSpec& s, const SoilPreset& p, const BinSi
 }
 }  // namespace
 
+SettleCriteria::Mode settle_mode_from_name(const std::string& name) {
+  if (name == "kinetic") return SettleCriteria::Mode::kinetic;
+  if (name == "contacts") return SettleCriteria::Mode::contacts;
+  if (name == "time") return SettleCriteria::Mode::time;
+  throw InputError("settle-mode = '" + name + "': must be kinetic, contacts or time");
+}
+
+const char* settle_mode_name(SettleCriteria::Mode m) {
+  switch (m) {
+    case SettleCriteria::Mode::kinetic: return "kinetic";
+    case SettleCriteria::Mode::contacts: return "contacts";
+    case SettleCriteria::Mode::time: return "time";
+  }
+  return "?";
+}
+
+namespace {
+struct SettleField {
+  const char* key;
+  double SettleCriteria::*field;
+  const char* unit;
+  double lo, hi;  // allowed range (lo exclusive unless lo_closed)
+  bool lo_closed;
+  const char* doc;
+};
+// One row per numeric setting: name, member, unit, range, doc.
+const SettleField kSettleFields[] = {
+    {"settle-time", &SettleCriteria::time, "s", 0, 1e4, false, "settling time of settle-mode time"},
+    {"settle-max-time", &SettleCriteria::max_time, "s", 0, 1e4, false,
+     "kinetic/contacts: give up (error) after this simulated time"},
+    {"settle-min-time", &SettleCriteria::min_time, "s", 0, 1e4, true, "kinetic/contacts: no test before this time"},
+    {"settle-check-interval", &SettleCriteria::check_interval, "s", 0, 10, false,
+     "simulated time between tests (and progress lines)"},
+    {"settle-speed-percentile", &SettleCriteria::speed_percentile, "%", 0, 100, false,
+     "kinetic: percentile of the particle speeds tested against settle-max-speed"},
+    {"settle-max-speed", &SettleCriteria::max_speed, "m/s", 0, 100, false,
+     "kinetic: that percentile of the speeds must be below this (seed 003: 0.05)"},
+    {"settle-max-rms-speed", &SettleCriteria::max_rms_speed, "m/s", 0, 100, false,
+     "kinetic: RMS speed sqrt(2 KE / total mass) must be below this"},
+    {"settle-contact-rise", &SettleCriteria::contact_rise, "-", 0, 1, true,
+     "contacts: largest relative rise of the contact count over one interval"},
+};
+}  // namespace
+
+const std::vector<SettleKey>& settle_keys() {
+  static const std::vector<SettleKey> keys = [] {
+    std::vector<SettleKey> k{{"settle-mode", "-",
+                              "when a bed is settled: kinetic (a speed percentile and the RMS speed below limits), "
+                              "contacts (the contact count stops rising) or time (a fixed settling time)"}};
+    const SettleCriteria d;
+    for (const auto& f : kSettleFields)
+      k.push_back({f.key, f.unit, fmt::format("{}, default {:g}", f.doc, d.*(f.field))});
+    return k;
+  }();
+  return keys;
+}
+
+void set_settle_key(SettleCriteria& c, const std::string& key, const std::string& value) {
+  if (key == "settle-mode") {
+    try {
+      c.mode = settle_mode_from_name(value);
+    } catch (const InputError&) {
+      throw InputError("settle-mode = '" + value + "': must be kinetic, contacts or time");
+    }
+    return;
+  }
+  for (const auto& f : kSettleFields) {
+    if (key != f.key) continue;
+    double v = 0;
+    std::size_t used = 0;
+    try {
+      v = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    const bool in = std::isfinite(v) && (f.lo_closed ? v >= f.lo : v > f.lo) && v <= f.hi;
+    if (used == 0 || used != value.size() || !in)
+      throw InputError(fmt::format("{} = '{}' {}: must be a number in {}{:g}, {:g}]", key, value, f.unit,
+                                   f.lo_closed ? "[" : "(", f.lo, f.hi));
+    c.*(f.field) = v;
+    return;
+  }
+  throw InputError("'" + key + "' is not a settle setting");
+}
+
+std::vector<std::string> settle_deck_lines(const SettleCriteria& c) {
+  const SettleCriteria d;
+  std::vector<std::string> out;
+  if (c.mode != d.mode) out.push_back(std::string("settle-mode: ") + settle_mode_name(c.mode));
+  for (const auto& f : kSettleFields)
+    if (c.*(f.field) != d.*(f.field)) out.push_back(fmt::format("{}: {:.17g}", f.key, c.*(f.field)));
+  return out;
+}
+
+std::string bed_progress_line(const BedProgress& p, const SettleCriteria& c) {
+  std::string crit;
+  if (c.mode == SettleCriteria::Mode::kinetic)
+    crit = fmt::format(", p{:g} speed {:.3g} m/s (< {:.3g}), RMS {:.3g} m/s (< {:.3g})", c.speed_percentile,
+                       p.speed_percentile, c.max_speed, p.rms_speed, c.max_rms_speed);
+  else if (c.mode == SettleCriteria::Mode::contacts)
+    crit = fmt::format(", {} contacts", p.contacts);
+  std::string eta = "?";
+  if (p.eta_s >= 0) eta = p.eta_s < 120 ? fmt::format("{:.0f} s", p.eta_s) : fmt::format("{:.1f} min", p.eta_s / 60);
+  return fmt::format("  {}: {:.3g} / {:.3g} s simulated, {} particles{}, {:.3g} particle-steps/s, {} {}", p.stage, p.time,
+                     p.end_time, p.particles, crit, p.particle_steps_per_s,
+                     c.mode == SettleCriteria::Mode::time ? "ETA" : "at most", eta);
+}
+
 double bed_time_step(const SoilPreset& p, double dt_fraction) {
   double rmin = p.nominal_radius * dem::min_factor(p.size);
   for (const auto& inc : p.inclusions) rmin = std::min(rmin, inc.nominal_radius * dem::min_factor(inc.size));
@@ -261,12 +420,14 @@ SoilBed prepare_bed(const BinSpec& spec, const std::filesystem::path& cache_dir)
     }
   }
   auto sim = make_sim(bed.preset, bed.size, bed.dt, fill(spec, bed.preset, bed.size), spec.threads);
-  bed.settle_time = settle(*sim, spec.settle, "settling");
+  bed.settle_time = settle(*sim, spec.settle, "settling", spec.progress);
   auto first = trimmed(*sim, bed.size.depth);
   sim = make_sim(bed.preset, bed.size, bed.dt, first, spec.threads);
   SettleCriteria again = spec.settle;
   again.min_time = std::min(again.min_time, 2 * again.check_interval);
-  bed.settle_time += settle(*sim, again, "settling after trimming");
+  // The trimmed bed only relaxes: a fixed settle takes a fifth of the time.
+  again.time = 0.2 * again.time;
+  bed.settle_time += settle(*sim, again, "settling after trimming", spec.progress);
   bed.contacts = sim->num_contacts();
   bed.kinetic_energy = sim->kinetic_energy();
   bed.particles = trimmed(*sim, bed.size.depth);

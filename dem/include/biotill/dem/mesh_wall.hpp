@@ -58,6 +58,17 @@ class MeshWall {
   bool corner_active(int t, int k) const { return corner_active_[3 * t + k]; }
   /// Coplanar triangles sharing at least one node with t (§5 item 4).
   bool coplanar_neighbours(int t, int s) const;
+  /// Triangles t and s share at least one vertex.
+  bool node_neighbours(int t, int s) const;
+  /// One contact per particle per smooth patch (docs/dem.md "Mesh contacts"): a closest point
+  /// q of triangle t (squared distance d2 from p) on an edge or vertex is a
+  /// contact only where it is a local minimum of the distance from p over the
+  /// mesh surface, i.e. no other triangle using that edge or vertex comes
+  /// closer. On a finely sampled convex edge the particle's closest points on
+  /// the neighbouring facets all lie on their shared vertices; without this
+  /// test each of them was a contact and the edge force was counted many
+  /// times. Face points are always local minima.
+  bool is_local_minimum(int t, TriFeature f, Vec3 p, double d2) const;
   /// Largest vertex displacement since mark_reference(), m.
   double max_displacement() const;
   void mark_reference() { verts_mark_ = verts_; }
@@ -104,6 +115,7 @@ class MeshWall {
   std::vector<std::array<int, 3>> tris_;
   std::vector<char> edge_active_, corner_active_;
   std::vector<int> cop_off_, cop_list_;  // sorted coplanar node-neighbours
+  std::vector<int> fan_off_, fan_list_;  // triangles using each vertex (ascending)
   int material_;
   Vec3 pivot0_, pivot_, axis_{0, 0, 1}, disp_;
   double theta_ = 0, omega_ = 0;

@@ -14,7 +14,8 @@ namespace biotill::studies {
 class BedPool {
  public:
   explicit BedPool(std::filesystem::path dir) : dir_(std::move(dir)) {}
-  /// The bed of `spec`, prepared once; a failed preparation may be retried.
+  /// The bed of `spec`, prepared once; a failed preparation is not retried:
+  /// later calls rethrow its error.
   tillage::SoilBed get(const tillage::BinSpec& spec);
   /// Prepared (in memory) or in the disk cache: a job on it costs only its run.
   bool ready(const std::string& key);

@@ -32,6 +32,7 @@ struct DiagnosisDeck {
   std::optional<tillage::BinSize> bin;  ///< m; empty: the preset's bin (widened for a roller)
   double radius_scale = 1.0;            ///< extra factor on the particle radius (tiny test beds)
   std::uint64_t seed = 1;               ///< bed seed
+  tillage::SettleCriteria settle;       ///< settle-* keys: bed settling
   int steady_revolutions = 1;
   int wall_slots = 32;                  ///< the bionic blades' finely sampled edges need more than 16
   std::string roller_layout = "seed000";  ///< blade placements when the roller is simulated

@@ -26,6 +26,8 @@ struct Job {
 struct Progress {
   std::size_t done = 0, total = 0;       ///< jobs of this batch finished (computed or cached) / in it
   std::size_t computed = 0, cached = 0;  ///< of `done`
+  std::size_t failed = 0;                ///< of `done`: threw (the batch stops starting jobs)
+  std::size_t skipped = 0;               ///< not started after a failure (stop_on_failure)
   double elapsed_s = 0;                  ///< wall time since the batch started
   double rate_per_s = 0;                 ///< computed jobs per second of wall time (0 before the first)
   double eta_s = -1;                     ///< estimated wall time left, s (-1: unknown yet)
@@ -48,6 +50,9 @@ struct RunnerOptions {
   std::filesystem::path cache_dir;      ///< empty: no disk cache
   std::function<void(const Progress&)> progress;  ///< called after each job (from worker threads, serialised)
   SharedSetup setup;                    ///< optional; see SharedSetup
+  /// After the first failed job no further job is started (the running ones
+  /// finish and are cached); off: every job runs.
+  bool stop_on_failure = true;
 };
 
 struct RunnerStats {
@@ -70,9 +75,10 @@ class JobRunner {
   JobRunner(std::string fingerprint, JobFunction fn, RunnerOptions opt = {});
 
   /// Runs the jobs (duplicates by key are computed once) and returns their
-  /// responses in job order. A job that throws does not stop the others; after
-  /// all have finished the error of the first failed job (in job order) is
-  /// rethrown, with the finished ones cached. Cached results are read
+  /// responses in job order. After a job throws no new job is started
+  /// (stop_on_failure; off: the others all run); once the running ones have
+  /// finished, the error of the first failed job (in job order) is rethrown,
+  /// with the finished ones cached. Cached results are read
   /// first; the rest run in schedule() order.
   std::vector<ResponseMap> run(const std::vector<Job>& jobs);
 

@@ -72,6 +72,7 @@ struct ChiselTestOptions {
   double entry = 0, steady = 0;  ///< m of travel (0 = chisel defaults)
   std::uint64_t seed = 1;      ///< bed seed of replicate 0 (replicate r uses seed + r)
   std::filesystem::path bed_cache;  ///< prepared beds (empty: memory only)
+  tillage::SettleCriteria settle;   ///< bed settling (part of the bed key)
 };
 
 /// Chisel draft test (`chisel`): the preset's DEM values as parameters
@@ -91,6 +92,7 @@ struct RotaryTestOptions {
   int wall_slots = 32;
   std::uint64_t seed = 1;       ///< bed seed of replicate 0 (replicate r uses seed + r)
   std::filesystem::path bed_cache;
+  tillage::SettleCriteria settle;  ///< bed settling (part of the bed key)
   StudyEngine engine;           ///< bundled or LIGGGHTS 3.8 (engine.hpp)
 };
 

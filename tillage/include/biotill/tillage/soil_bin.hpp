@@ -5,6 +5,7 @@
 // SI units. See docs/tillage.md.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,18 +17,52 @@
 namespace biotill::tillage {
 
 /// When a bed counts as settled (checked every check_interval after min_time).
+/// Every criterion is a property of a typical particle, not of the slowest
+/// or of the sum, so it does not get stricter as the bed grows.
 struct SettleCriteria {
   enum class Mode {
-    kinetic,   ///< seed 003: every particle slower than max_speed and total KE below max_kinetic_energy
-    contacts   ///< seed 000: the contact count stopped rising (rise <= contact_rise over one interval)
+    kinetic,   ///< seed 003's speed test on a percentile: the speed_percentile of the speeds below max_speed and the RMS speed below max_rms_speed
+    contacts,  ///< seed 000: the contact count stopped rising (rise <= contact_rise over one interval)
+    time       ///< settle for exactly `time` s (no test; LIGGGHTS-style fixed pour and settle)
   };
   Mode mode = Mode::kinetic;
   double check_interval = 0.02;     ///< s
   double min_time = 0.1;            ///< s
   double max_time = 5.0;            ///< s; not settled by then: NumericalError
-  double max_speed = 0.05;          ///< m/s (seed 003)
-  double max_kinetic_energy = 0.01; ///< J (seed 003)
+  double time = 1.0;                ///< s, the settling time of Mode::time
+  double speed_percentile = 99;     ///< %, of the particle speeds (kinetic)
+  double max_speed = 0.05;          ///< m/s (seed 003), for the speed_percentile
+  double max_rms_speed = 0.02;      ///< m/s, sqrt(2 KE / total mass)
   double contact_rise = 0.002;      ///< relative rise per interval (contacts mode)
+};
+
+/// Mode by name: kinetic, contacts, time; InputError listing them otherwise.
+SettleCriteria::Mode settle_mode_from_name(const std::string& name);
+const char* settle_mode_name(SettleCriteria::Mode m);
+
+/// The settle settings as option / deck keys ("settle-max-time"), with unit
+/// and one line each: the same names in every command and deck.
+struct SettleKey {
+  std::string key, unit, doc;
+};
+const std::vector<SettleKey>& settle_keys();
+/// Sets one key from its text; InputError naming the key, the value, the
+/// unit and the range (unknown key, not a number, out of range).
+void set_settle_key(SettleCriteria& c, const std::string& key, const std::string& value);
+/// "key: value" lines of the settings that differ from the defaults.
+std::vector<std::string> settle_deck_lines(const SettleCriteria& c);
+
+/// Bed preparation progress, after every settle check (and once per fill).
+struct BedProgress {
+  std::string stage;              ///< "settling", "settling after trimming"
+  std::size_t particles = 0;
+  double time = 0;                ///< s simulated in this stage
+  double end_time = 0;            ///< s: the stage's limit (max_time, or time in Mode::time)
+  double speed_percentile = 0;    ///< m/s: the criterion's percentile speed now
+  double rms_speed = 0;           ///< m/s
+  std::size_t contacts = 0;
+  double particle_steps_per_s = 0;  ///< over the stage so far
+  double eta_s = -1;              ///< wall s to end_time at that rate (an upper bound unless Mode::time)
 };
 
 struct BinSpec {
@@ -48,7 +83,12 @@ struct BinSpec {
   double dt_fraction = 0.2;         ///< of the Rayleigh time (EDEM default), capped by the hysteretic period
   SettleCriteria settle;
   int threads = 1;
+  /// Called after every settle check (not part of the bed key).
+  std::function<void(const BedProgress&)> progress;
 };
+
+/// "settling: 0.42 / 5 s simulated, p99 speed 0.12 m/s (< 0.05), ..." for a terminal.
+std::string bed_progress_line(const BedProgress& p, const SettleCriteria& c);
 
 struct BedParticle {
   dem::Vec3 x;        ///< centre, m
