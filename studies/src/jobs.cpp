@@ -165,6 +165,7 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
       std::lock_guard<std::mutex> l2(mu);
       pr.skipped = queue.size();
       queue.clear();
+      if (pr.skipped > 0 && opt_.progress) opt_.progress(pr);
       return false;
     }
     auto it = std::find_if(queue.begin(), queue.end(),

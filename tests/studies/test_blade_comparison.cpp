@@ -24,7 +24,7 @@ BladeComparisonSpec tiny(const std::vector<std::string>& blades) {
   s.blades = blades;
   s.bed.preset = "yrd-loam";
   s.bed.scale = tillage::Scale::quick;
-  s.bed.size = tillage::BinSize{0.4, 0.15, 0.12};
+  s.bed.size = tillage::BinSize{0.5, 0.15, 0.12};
   s.bed.seed = 5;
   s.beds = 2;
   s.rotary.rpm = 240;
@@ -53,8 +53,9 @@ TEST(BladeComparison, PairedDifferenceAndItsInterval) {
   const double half = 4.302652729749464 * sd / std::sqrt(3.0);
   EXPECT_NEAR(d.ci_lo, m - half, 1e-9);
   EXPECT_NEAR(d.ci_hi, m + half, 1e-9);
-  EXPECT_FALSE(d.resolved);  // 13.7 +- 13.6 % at n = 3: the interval still holds 0 ... just
-  EXPECT_LT(d.ci_lo, 0.5);
+  EXPECT_TRUE(d.resolved);  // 13.70 +- 13.64 %: the interval just excludes 0
+  EXPECT_NEAR(d.ci_lo, 0.0882, 0.0005);
+  EXPECT_FALSE(paired_difference({10, 9, 11}, {9, 10, 10}, 0.95).resolved);  // +11.1, -10, +10 %
   const BladeDifference e = paired_difference({10, 11, 10.5, 10.2}, {9, 10, 9.6, 9.2}, 0.95);
   EXPECT_TRUE(e.resolved);
   EXPECT_GT(e.ci_lo, 0.0);
@@ -84,7 +85,7 @@ TEST(BladeComparison, InputsAreCheckedBeforeAnyBed) {
   s.rotary.steady_revolutions = 1;
   EXPECT_NE(message(s).find("no spread"), std::string::npos);
   s = tiny({"it245", "it999"});
-  EXPECT_NE(message(s).find("unknown blade type 'it999'"), std::string::npos) << message(s);
+  EXPECT_NE(message(s).find("blade 'it999' is neither a mesh file nor a blade type"), std::string::npos) << message(s);
   s = tiny({"it245", "it225"});
   s.rotary.depth = 0.5;  // deeper than the bin
   EXPECT_NE(message(s).find("depth"), std::string::npos) << message(s);

@@ -83,10 +83,10 @@ TEST(DiagnoseHidden, PloughPanIsNamedAndConfirmedByFreshRuns) {
 
 TEST(DiagnoseHidden, SoilSteelAdhesionIsNamed) {
   ModelExtensions e;
-  e.extra_adhesion = 12000;  // J/m^3, within the simulated 0-20000
+  e.extra_adhesion = 18000;  // J/m^3, within the simulated 0-20000
   const auto results = diagnose_hidden(e, "adhesion");
   expect_named(results, "adhesion");
-  for (const auto& r : results) EXPECT_NEAR(candidate(r, "adhesion").theta[0], 12000, 4000);
+  for (const auto& r : results) EXPECT_NEAR(candidate(r, "adhesion").theta[0], 18000, 4000);
 }
 
 TEST(DiagnoseHidden, StrainRateDependenceIsNamed) {

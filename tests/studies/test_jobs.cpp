@@ -103,6 +103,7 @@ TEST(StudiesJobs, DuplicatesOnceAndFailuresAfterTheRest) {
   RunnerOptions o;
   o.cache_dir = dir;
   o.workers = 2;
+  o.stop_on_failure = false;
   JobRunner r("fp", fn, o);
   auto jobs = grid_jobs(5);
   jobs.push_back(jobs[1]);  // duplicate
@@ -115,6 +116,35 @@ TEST(StudiesJobs, DuplicatesOnceAndFailuresAfterTheRest) {
   const auto res = r.run(jobs);
   EXPECT_EQ(calls.load(), 6);
   EXPECT_DOUBLE_EQ(res.back().at("y"), 0.1);
+  fs::remove_all(dir);
+}
+
+TEST(StudiesJobs, AFailureStopsTheBatchAndIsCounted) {
+  // One worker, jobs in order: 0 and 1 succeed, 2 fails, 3 and 4 are never
+  // started; progress counts the failure and the skipped jobs.
+  const fs::path dir = fresh_dir("stop");
+  std::atomic<int> calls{0};
+  JobFunction fn = [&](const ParamMap& p) {
+    ++calls;
+    if (p.at("a") == 0.2) throw NumericalError("bed not settled");
+    return ResponseMap{{"y", p.at("a")}};
+  };
+  RunnerOptions o;
+  o.cache_dir = dir;
+  Progress last;
+  o.progress = [&](const Progress& p) { last = p; };
+  JobRunner r("fp", fn, o);
+  const auto jobs = grid_jobs(5);
+  EXPECT_THROW(r.run(jobs), NumericalError);
+  EXPECT_EQ(calls.load(), 3);
+  EXPECT_EQ(last.failed, 1u);
+  EXPECT_EQ(last.computed, 2u);
+  EXPECT_EQ(last.skipped, 2u);
+  EXPECT_EQ(last.done, 3u);
+  // Again: 0 and 1 from the cache, 2 fails at once.
+  EXPECT_THROW(r.run(jobs), NumericalError);
+  EXPECT_EQ(calls.load(), 4);
+  EXPECT_EQ(last.cached, 2u);
   fs::remove_all(dir);
 }
 

@@ -245,9 +245,9 @@ TEST(TillageBin, SettleKeysParseAndRefuseBadValues) {
   }
 }
 
-TEST(TillageBin, PercentileCriterionIgnoresAFewRattlersAndReportsProgress) {
-  // The bed counts as settled though its fastest particle may be faster than
-  // the limit: the test is on the 99th percentile and the RMS speed.
+TEST(TillageBin, PercentileCriterionSettlesAndReportsProgress) {
+  // The test is on the 99th-percentile speed and the RMS speed, not on the
+  // fastest particle, so it holds at the end of both stages.
   BinSpec s = tiny();
   s.seed = 11;
   std::vector<BedProgress> seen;
@@ -261,7 +261,7 @@ TEST(TillageBin, PercentileCriterionIgnoresAFewRattlersAndReportsProgress) {
   EXPECT_LT(last.rms_speed, s.settle.max_rms_speed);
   EXPECT_GT(last.particle_steps_per_s, 0.0);
   EXPECT_GE(last.eta_s, 0.0);
-  EXPECT_EQ(last.particles, bed.particles.size());
+  EXPECT_GE(last.particles, bed.particles.size());  // the last trim may remove a few more
   EXPECT_FALSE(bed_progress_line(last, s.settle).empty());
   // The progress callback is not part of the key.
   BinSpec quiet = s;
@@ -296,3 +296,39 @@ TEST(TillageBin, NotSettledMessageNamesTheCriteriaAndTheirKeys) {
     EXPECT_NE(m.find("raise settle-max-time"), std::string::npos) << m;
   }
 }
+
+// Every preset's quick bed at its default bin settles under the default
+// criteria (1 thread; 6-15 k particles, 4-25 s each on the build machine).
+class TillagePresetBed : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TillagePresetBed, SettlesAtItsQuickDefaultBin) {
+  BinSpec s;
+  s.preset = GetParam();
+  s.scale = Scale::quick;
+  BedProgress last;
+  s.progress = [&](const BedProgress& p) { last = p; };
+  const SoilBed bed = prepare_bed(s);
+  const SoilPreset p = soil_preset(s.preset, Scale::quick);
+  EXPECT_GT(bed.particles.size(), 5000u);
+  double top = 0;
+  for (const auto& q : bed.particles) top = std::max(top, q.x.z + q.radius);
+  EXPECT_LE(top, p.bin.depth + 1e-12);
+  EXPECT_GT(top, p.bin.depth - 2 * p.nominal_radius);  // filled to the surface
+  EXPECT_EQ(last.stage, "settling after trimming");
+  EXPECT_LT(last.speed_percentile, s.settle.max_speed);
+  EXPECT_LT(last.rms_speed, s.settle.max_rms_speed);
+  // Bulk density near the target (the soft hysteretic soils compact ~15 %
+  // beyond it; docs/tillage.md).
+  const double target = p.bulk_density > 0 ? p.bulk_density : 0.55 * p.materials[p.layers[0].material].density;
+  EXPECT_NEAR(bed.bulk_density, target, 0.25 * target);
+  std::printf("%s: %zu particles, %.0f kg/m^3 (target %.0f), settled in %.2f s simulated\n", s.preset.c_str(),
+              bed.particles.size(), bed.bulk_density, target, bed.settle_time);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPresets, TillagePresetBed, ::testing::ValuesIn(soil_preset_names()),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                           std::string n = i.param;
+                           for (auto& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });

@@ -106,13 +106,13 @@ geometry::TriMesh blade_mesh(const std::string& type_or_path, const std::vector<
     for (const auto& a : settings) p.assign(a);
     return blades::build_blade(type_or_path, p).mesh;
   }
-  if (!settings.empty())
-    throw InputError("blade '" + type_or_path + "': parameter settings apply to blade types, not to mesh files");
   if (!std::filesystem::exists(type_or_path)) {
     std::string valid;
     for (const auto& t : types) valid += (valid.empty() ? "" : ", ") + t;
     throw InputError("blade '" + type_or_path + "' is neither a mesh file nor a blade type (" + valid + ")");
   }
+  if (!settings.empty())
+    throw InputError("blade '" + type_or_path + "': parameter settings apply to blade types, not to mesh files");
   return geometry::read_mesh(type_or_path);
 }
 
