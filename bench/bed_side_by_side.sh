@@ -59,6 +59,7 @@ boundary f f f
 newton off
 communicate single vel yes
 units si
+hard_particles yes
 region domain block 0 {L} 0 {W} 0 {top + 0.05} units box
 create_box 2 domain
 neighbor 0.002 bin

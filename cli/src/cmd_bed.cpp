@@ -23,6 +23,7 @@ namespace {
 struct BedArgs {
   std::string soil = "yrd-loam", scale = "quick", bin, cache, out;
   long count = 0;
+  double radius_scale = 1;
   int threads = 1;
   std::uint64_t seed = 1;
   bool no_cache = false;
@@ -37,6 +38,9 @@ Runner setup_bed(CLI::App& sub) {
   sub.add_option("--scale", a->scale, "quick (larger particles, small bin) or paper")->capture_default_str();
   sub.add_option("--bin", a->bin, "Bin size LENGTHxWIDTHxDEPTH in mm (default: the preset's at this scale)");
   sub.add_option("--seed", a->seed, "Seed of the bed's particle insertion")->capture_default_str();
+  sub.add_option("--radius-scale", a->radius_scale, "Extra factor on the preset's particle radius (size-convergence studies: 2 turns the paper scale's 8 mm particles into 16 mm)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10.0));
   sub.add_option("--count", a->count,
                  "Particles to pour before trimming (0: the preset's bulk density x the bin + 15 %)")
       ->capture_default_str()
@@ -55,9 +59,10 @@ Runner setup_bed(CLI::App& sub) {
     if (!a->bin.empty()) bs.size = parse_bin_mm(a->bin);
     bs.seed = a->seed;
     bs.count = a->count;
+    bs.radius_scale = a->radius_scale;
     bs.threads = a->threads;
     bs.settle = settle_from_options(a->settle);
-    bs.progress = bed_progress_printer(bs.settle);
+    bs.progress = bed_progress_printer();
     const tillage::SoilBed plan = tillage::planned_bed(bs);  // input errors before the preparation
     if (!a->out.empty() && std::filesystem::exists(a->out) && !std::filesystem::is_directory(a->out))
       throw IoError("--out '" + a->out + "' is a file, not a folder");

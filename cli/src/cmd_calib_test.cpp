@@ -57,7 +57,7 @@ int run_chisel(const CalibArgs& a, const tillage::SoilPreset& preset) {
   bs.seed = a.seed;
   bs.threads = a.threads;
   bs.settle = settle_from_options(a.settle);
-  bs.progress = bed_progress_printer(bs.settle);
+  bs.progress = bed_progress_printer();
   tillage::ChiselSpec cs;
   cs.depth = a.depth_mm * 1e-3;
   cs.speed = a.speed;

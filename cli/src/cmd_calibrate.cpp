@@ -57,6 +57,7 @@ int run(const CalibrateArgs& a) {
     o.seed = a.seed;
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
     o.settle = settle_from_options(a.settle);
+    o.bed_progress = bed_progress_printer();
     test = studies::chisel_test(o);
   } else if (a.test == "rotary") {
     studies::RotaryTestOptions o;
@@ -71,6 +72,7 @@ int run(const CalibrateArgs& a) {
     o.seed = a.seed;
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
     o.settle = settle_from_options(a.settle);
+    o.bed_progress = bed_progress_printer();
     o.engine.name = a.engine.engine;
     o.engine.np = a.engine.np;
     if (!a.out.empty()) o.engine.case_dir = std::filesystem::path(a.out) / "liggghts";

@@ -22,7 +22,7 @@ namespace {
 struct CompareArgs {
   std::vector<std::string> blades;
   std::string soil = "yrd-loam", scale = "quick", rotation = "forward", bin, cache, out;
-  double rpm = 240, speed = 0.5, depth_mm = 100, confidence = 0.95;
+  double rpm = 240, speed = 0.5, depth_mm = 100, confidence = 0.95, radius_scale = 1;
   int beds = 3, steady = 2, threads = 1, wall_slots = 32;
   std::uint64_t seed = 1;
   bool no_cache = false;
@@ -48,6 +48,9 @@ Runner setup_compare(CLI::App& sub) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
   sub.add_option("--seed", a->seed, "Seed of the first bed")->capture_default_str();
+  sub.add_option("--radius-scale", a->radius_scale, "Extra factor on the preset's particle radius (size-convergence studies: 2 turns the paper scale's 8 mm particles into 16 mm)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10.0));
   sub.add_option("--steady-revolutions", a->steady, "Revolutions averaged after the skipped first bite (bites)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
@@ -70,9 +73,10 @@ Runner setup_compare(CLI::App& sub) {
     spec.bed.scale = tillage::scale_from_name(a->scale);
     if (!a->bin.empty()) spec.bed.size = parse_bin_mm(a->bin);
     spec.bed.seed = a->seed;
+    spec.bed.radius_scale = a->radius_scale;
     spec.bed.threads = a->threads;
     spec.bed.settle = settle_from_options(a->settle);
-    spec.bed.progress = bed_progress_printer(spec.bed.settle);
+    spec.bed.progress = bed_progress_printer();
     spec.beds = a->beds;
     if (!(a->confidence > 0 && a->confidence < 1))
       throw InputError(fmt::format("--confidence = {}: must be in (0, 1)", a->confidence));

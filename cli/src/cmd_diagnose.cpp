@@ -86,6 +86,7 @@ int run(const DiagnoseArgs& a) {
   o.cache_dir = a.no_cache ? std::filesystem::path{}
                            : !a.cache.empty() ? std::filesystem::path(a.cache) : std::filesystem::path(a.out) / "jobs";
   o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
+  o.bed_progress = bed_progress_printer();
   o.progress = print_job_progress;
   o.log = [](const std::string& m) { info(m); };
   info(fmt::format("diagnosing {} ({} conditions) against {} ({} {}), {} worker(s)", a.measured, data.rows.size(),

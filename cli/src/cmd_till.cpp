@@ -30,7 +30,7 @@ namespace {
 struct TillArgs {
   std::string blade = "it245", soil = "yrd-loam", scale = "quick", rotation = "forward", out, bin, cache, roller,
       deck;
-  double rpm = 240, speed = 0.5, depth_mm = 100;
+  double rpm = 240, speed = 0.5, depth_mm = 100, radius_scale = 1;
   bool no_cache = false;
   int threads = 1, wall_slots = 16, blade_count = 1, per_flange = 1, steady = 1, vtk_frames = 20;
   std::uint64_t seed = 1;
@@ -56,6 +56,9 @@ Runner setup_till(CLI::App& sub) {
   sub.add_option("--rotation", a->rotation, "forward (down-cut) or reverse")->capture_default_str();
   sub.add_option("--bin", a->bin, "Bin size LENGTHxWIDTHxDEPTH in mm, e.g. 800x250x200 (default: the preset's at this scale)");
   sub.add_option("--seed", a->seed, "Seed of the bed's particle insertion")->capture_default_str();
+  sub.add_option("--radius-scale", a->radius_scale, "Extra factor on the preset's particle radius (size-convergence studies: 2 turns the paper scale's 8 mm particles into 16 mm)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10.0));
   sub.add_option("--threads", a->threads, "OpenMP threads (results do not depend on it)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -96,9 +99,10 @@ Runner setup_till(CLI::App& sub) {
     bs.scale = tillage::scale_from_name(a->scale);
     if (!a->bin.empty()) bs.size = parse_bin_mm(a->bin);
     bs.seed = a->seed;
+    bs.radius_scale = a->radius_scale;
     bs.threads = a->threads;
     bs.settle = settle_from_options(a->settle);
-    bs.progress = bed_progress_printer(bs.settle);
+    bs.progress = bed_progress_printer();
     tillage::RotarySpec rs;
     // Blade types get the DEM mesh settings (no bevel, coarser bend facets,
     // docs/tillage.md); a mesh file is used as it is.

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "biotill/common/error.hpp"
@@ -43,16 +44,22 @@ tillage::SettleCriteria settle_from_options(const std::map<std::string, std::str
   return c;
 }
 
-std::function<void(const tillage::BedProgress&)> bed_progress_printer(const tillage::SettleCriteria& c) {
+std::function<void(const tillage::BedProgress&)> bed_progress_printer() {
   using Clock = std::chrono::steady_clock;
-  auto last = std::make_shared<Clock::time_point>(Clock::now() - std::chrono::hours(1));
-  auto stage = std::make_shared<std::string>();
-  return [c, last, stage](const tillage::BedProgress& p) {
+  struct State {
+    std::mutex mu;
+    Clock::time_point last = Clock::now() - std::chrono::hours(1);
+    std::string stage;
+  };
+  auto st = std::make_shared<State>();
+  // Study workers may prepare several beds at once: one line at a time.
+  return [st](const tillage::BedProgress& p) {
+    std::lock_guard<std::mutex> lock(st->mu);
     const auto now = Clock::now();
-    if (p.stage == *stage && now - *last < std::chrono::seconds(2)) return;
-    *stage = p.stage;
-    *last = now;
-    info(tillage::bed_progress_line(p, c));
+    if (p.stage == st->stage && now - st->last < std::chrono::seconds(2)) return;
+    st->stage = p.stage;
+    st->last = now;
+    info(tillage::bed_progress_line(p));
   };
 }
 

@@ -29,6 +29,6 @@ void add_settle_options(CLI::App& sub, std::map<std::string, std::string>& texts
 tillage::SettleCriteria settle_from_options(const std::map<std::string, std::string>& texts);
 /// One progress line per settle check on stderr (info()), at most every 2 s
 /// of wall time and at the end of each stage.
-std::function<void(const tillage::BedProgress&)> bed_progress_printer(const tillage::SettleCriteria& c);
+std::function<void(const tillage::BedProgress&)> bed_progress_printer();
 
 }  // namespace biotill::cli

@@ -22,7 +22,9 @@ tillage::SoilBed BedPool::get(const tillage::BinSpec& spec) {
   }
   if (owner) {
     try {
-      mine.set_value(tillage::prepare_bed(spec, dir_));
+      tillage::BinSpec s = spec;
+      if (!s.progress) s.progress = progress_;
+      mine.set_value(tillage::prepare_bed(s, dir_));
     } catch (...) {
       // Kept: preparation is deterministic, so every later job of this bed
       // gets the same error at once instead of preparing it again.

@@ -252,7 +252,7 @@ DiagnosisResult diagnose(const DiagnosisDeck& deck, const MeasuredData& data, co
   const std::size_t n = data.rows.size();
   std::vector<Condition> conditions;
   for (const auto& r : data.rows) conditions.push_back(r.condition);
-  const ConditionSimulator sim(deck, conditions, opt.bed_cache);
+  const ConditionSimulator sim(deck, conditions, opt.bed_cache, opt.bed_progress);
   const tillage::SoilPreset preset = tillage::soil_preset(deck.soil, tillage::scale_from_name(deck.scale));
   std::vector<CandidateCause> lib =
       candidate_library(data, deck, opt.levels, preset.nominal_radius * deck.radius_scale * 1e3);

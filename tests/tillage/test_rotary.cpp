@@ -278,3 +278,21 @@ TEST(TillageRotary, RollerOfTwoBladesAgainstOneBlade) {
   EXPECT_GT(r2.mean_drive_torque, 1.3 * r1.mean_drive_torque);
   EXPECT_LT(r2.mean_drive_torque, 2.7 * r1.mean_drive_torque);
 }
+
+// One contact per smooth mesh patch: the IT245's spiral side cutting edge
+// sampled 4x finer (320 instead of 80 segments, 0.28 instead of 1.1 mm, both
+// far below the 16 mm particles) leaves the mean drive torque in the same
+// bed within 1 %.
+TEST(TillageRotary, It245TorqueDoesNotDependOnTheEdgeSampling) {
+  RotarySpec coarse = spec(0.1, 240);
+  coarse.steady_revolutions = 2;
+  RotarySpec fine = coarse;
+  std::vector<std::string> set = dem_blade_settings();
+  set.push_back("edge_segments=320");
+  fine.blade_mm = blade_mesh("it245", set);
+  ASSERT_GT(fine.blade_mm.triangles.size(), coarse.blade_mm.triangles.size() + 400);
+  const RotaryResult a = run_rotary(run_bed(), coarse), b = run_rotary(run_bed(), fine);
+  std::printf("IT245 spiral edge 80 segments %.4f N m, 320 segments %.4f N m (%+.2f %%)\n", a.mean_drive_torque,
+              b.mean_drive_torque, 100 * (b.mean_drive_torque / a.mean_drive_torque - 1));
+  EXPECT_NEAR(b.mean_drive_torque, a.mean_drive_torque, 0.01 * a.mean_drive_torque);
+}

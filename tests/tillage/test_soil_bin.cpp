@@ -262,7 +262,7 @@ TEST(TillageBin, PercentileCriterionSettlesAndReportsProgress) {
   EXPECT_GT(last.particle_steps_per_s, 0.0);
   EXPECT_GE(last.eta_s, 0.0);
   EXPECT_GE(last.particles, bed.particles.size());  // the last trim may remove a few more
-  EXPECT_FALSE(bed_progress_line(last, s.settle).empty());
+  EXPECT_FALSE(bed_progress_line(last).empty());
   // The progress callback is not part of the key.
   BinSpec quiet = s;
   quiet.progress = nullptr;

@@ -115,6 +115,7 @@ double settle(dem::Simulation& sim, const SettleCriteria& c, const std::string& 
       const double wall = std::chrono::duration<double>(Clock::now() - w0).count();
       bp.particle_steps_per_s = wall > 0 ? double(done) * double(p.size()) / wall : 0;
       bp.eta_s = done > 0 ? wall / double(done) * double(total - done) : -1;
+      bp.criteria = c;
       progress(bp);
     }
     bool ok = false;
@@ -354,7 +355,8 @@ std::vector<std::string> settle_deck_lines(const SettleCriteria& c) {
   return out;
 }
 
-std::string bed_progress_line(const BedProgress& p, const SettleCriteria& c) {
+std::string bed_progress_line(const BedProgress& p) {
+  const SettleCriteria& c = p.criteria;
   std::string crit;
   if (c.mode == SettleCriteria::Mode::kinetic)
     crit = fmt::format(", p{:g} speed {:.3g} m/s (< {:.3g}), RMS {:.3g} m/s (< {:.3g})", c.speed_percentile,

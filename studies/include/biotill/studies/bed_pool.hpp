@@ -2,6 +2,7 @@
 // Prepared beds shared between concurrent jobs: one preparation per bed key,
 // on disk in `dir` when it is not empty (tillage/soil_bin.hpp cache).
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <map>
 #include <mutex>
@@ -13,7 +14,10 @@ namespace biotill::studies {
 
 class BedPool {
  public:
-  explicit BedPool(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  /// progress: bed preparation progress for specs without their own (may be
+  /// called from several worker threads at once).
+  explicit BedPool(std::filesystem::path dir, std::function<void(const tillage::BedProgress&)> progress = {})
+      : dir_(std::move(dir)), progress_(std::move(progress)) {}
   /// The bed of `spec`, prepared once; a failed preparation is not retried:
   /// later calls rethrow its error.
   tillage::SoilBed get(const tillage::BinSpec& spec);
@@ -22,6 +26,7 @@ class BedPool {
 
  private:
   std::filesystem::path dir_;
+  std::function<void(const tillage::BedProgress&)> progress_;
   std::mutex mu_;
   std::map<std::string, std::shared_future<tillage::SoilBed>> beds_;
 };

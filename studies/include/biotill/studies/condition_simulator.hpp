@@ -73,7 +73,8 @@ class ConditionSimulator {
   /// Checks every condition (blade names, roller layouts, bin length and
   /// width, depth) before anything runs; InputError naming the condition.
   ConditionSimulator(DiagnosisDeck deck, const std::vector<Condition>& conditions,
-                     std::filesystem::path bed_cache = {});
+                     std::filesystem::path bed_cache = {},
+                     std::function<void(const tillage::BedProgress&)> bed_progress = {});
 
   /// Thread-safe, single-threaded. Idle torque included.
   ResponseMap run(const Condition& c, const ModelExtensions& ext) const;

@@ -73,6 +73,7 @@ struct ChiselTestOptions {
   std::uint64_t seed = 1;      ///< bed seed of replicate 0 (replicate r uses seed + r)
   std::filesystem::path bed_cache;  ///< prepared beds (empty: memory only)
   tillage::SettleCriteria settle;   ///< bed settling (part of the bed key)
+  std::function<void(const tillage::BedProgress&)> bed_progress;  ///< bed preparation progress (any thread)
 };
 
 /// Chisel draft test (`chisel`): the preset's DEM values as parameters
@@ -93,6 +94,7 @@ struct RotaryTestOptions {
   std::uint64_t seed = 1;       ///< bed seed of replicate 0 (replicate r uses seed + r)
   std::filesystem::path bed_cache;
   tillage::SettleCriteria settle;  ///< bed settling (part of the bed key)
+  std::function<void(const tillage::BedProgress&)> bed_progress;  ///< bed preparation progress (any thread)
   StudyEngine engine;           ///< bundled or LIGGGHTS 3.8 (engine.hpp)
 };
 

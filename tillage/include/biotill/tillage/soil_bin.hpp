@@ -63,6 +63,7 @@ struct BedProgress {
   std::size_t contacts = 0;
   double particle_steps_per_s = 0;  ///< over the stage so far
   double eta_s = -1;              ///< wall s to end_time at that rate (an upper bound unless Mode::time)
+  SettleCriteria criteria;        ///< the criteria of this stage
 };
 
 struct BinSpec {
@@ -88,7 +89,7 @@ struct BinSpec {
 };
 
 /// "settling: 0.42 / 5 s simulated, p99 speed 0.12 m/s (< 0.05), ..." for a terminal.
-std::string bed_progress_line(const BedProgress& p, const SettleCriteria& c);
+std::string bed_progress_line(const BedProgress& p);
 
 struct BedParticle {
   dem::Vec3 x;        ///< centre, m
