@@ -28,8 +28,10 @@ function(biotill_add_test name)
   # Passive OpenMP waiting: ctest runs tests side by side on 2 cores, and
   # spinning threads of an oversubscribed team slow a step 10-20x.
   if(ARG_LOCK)
+    # ... and start from an empty build/test-cache in every ctest run
+    # (tests/CMakeLists.txt: FreshTestCache), so no run reads another's results.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive
-                         RESOURCE_LOCK ${ARG_LOCK})
+                         RESOURCE_LOCK ${ARG_LOCK} FIXTURES_REQUIRED fresh_test_cache)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
   endif()

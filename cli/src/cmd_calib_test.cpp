@@ -28,7 +28,7 @@ struct CalibArgs {
   std::string test, soil = "yrd-loam", scale = "quick", out, bin, cache;
   double depth_mm = 220, speed = 0.94, vtk_interval = 0.05;
   std::vector<double> normal_kpa;
-  bool no_cache = false;
+  bool no_cache = false, reuse_other_builds = false;
   int threads = 1;
   std::uint64_t seed = 1;
   std::map<std::string, std::string> settle;
@@ -58,6 +58,7 @@ int run_chisel(const CalibArgs& a, const tillage::SoilPreset& preset) {
   bs.threads = a.threads;
   bs.settle = settle_from_options(a.settle);
   bs.progress = bed_progress_printer();
+  bs.reuse_other_builds = a.reuse_other_builds;
   tillage::ChiselSpec cs;
   cs.depth = a.depth_mm * 1e-3;
   cs.speed = a.speed;
@@ -169,6 +170,7 @@ Runner setup_calib(CLI::App& sub) {
       ->check(CLI::PositiveNumber);
   sub.add_option("--cache", a->cache, "chisel: folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   sub.add_flag("--no-cache", a->no_cache, "chisel: prepare the bed without reading or writing the cache");
+  sub.add_flag("--reuse-other-builds", a->reuse_other_builds, "chisel: reuse beds cached by another build of biotill (default: prepare them again, the code may differ)");
   sub.add_option("--vtk-interval", a->vtk_interval,
                  "Simulated seconds between VTK snapshots (soil + tool meshes) in OUT/vtk for ParaView; 0: none")
       ->capture_default_str()

@@ -31,7 +31,7 @@ struct CalibrateArgs {
   double ascent_step = studies::CalibrationOptions{}.ascent_step, alpha = studies::CalibrationOptions{}.alpha;
   std::uint64_t seed = 1;
   double entry_mm = 0, steady_mm = 0;
-  bool no_cache = false, screening_only = false;
+  bool no_cache = false, screening_only = false, reuse_other_builds = false;
   std::string blade = "it245";
   double rpm = 240;
   bool depth_given = false, speed_given = false;
@@ -58,6 +58,7 @@ int run(const CalibrateArgs& a) {
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
     o.settle = settle_from_options(a.settle);
     o.bed_progress = bed_progress_printer();
+    o.reuse_other_builds = a.reuse_other_builds;
     test = studies::chisel_test(o);
   } else if (a.test == "rotary") {
     studies::RotaryTestOptions o;
@@ -73,6 +74,7 @@ int run(const CalibrateArgs& a) {
     o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
     o.settle = settle_from_options(a.settle);
     o.bed_progress = bed_progress_printer();
+    o.reuse_other_builds = a.reuse_other_builds;
     o.engine.name = a.engine.engine;
     o.engine.np = a.engine.np;
     if (!a.out.empty()) o.engine.case_dir = std::filesystem::path(a.out) / "liggghts";
@@ -94,6 +96,7 @@ int run(const CalibrateArgs& a) {
   if (a.out.empty()) throw InputError("--out: missing (the output folder)");
 
   studies::RunnerOptions ro;
+  ro.reuse_other_builds = a.reuse_other_builds;
   ro.workers = workers;
   ro.cache_dir = a.no_cache ? std::filesystem::path{}
                             : !a.cache.empty() ? std::filesystem::path(a.cache)
@@ -163,6 +166,7 @@ Runner setup(CLI::App& sub) {
   sub.add_option("--bed-cache", a->bed_cache, "chisel: folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   add_settle_options(sub, a->settle);
   sub.add_flag("--no-cache", a->no_cache, "Neither read nor write job results or beds");
+  sub.add_flag("--reuse-other-builds", a->reuse_other_builds, "Reuse beds and results cached by another build of biotill (default: compute them again, the code may differ)");
   sub.add_option("--alpha", a->alpha, "Significance level of the screening t test")->capture_default_str();
   sub.add_option("--max-factors", a->max_factors, "Most significant factors carried into ascent and CCD (seed 000: 5; 5 factors = a 47-run CCD)")
       ->capture_default_str()

@@ -26,7 +26,7 @@ struct DiagnoseArgs {
   int workers = 1, folds = 0;
   double alpha = 0.05, min_gain = 0.10;
   std::uint64_t seed = 1;
-  bool no_cache = false, no_confirm = false;
+  bool no_cache = false, no_confirm = false, reuse_other_builds = false;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -87,6 +87,7 @@ int run(const DiagnoseArgs& a) {
                            : !a.cache.empty() ? std::filesystem::path(a.cache) : std::filesystem::path(a.out) / "jobs";
   o.bed_cache = bed_cache_dir(a.bed_cache, a.no_cache);
   o.bed_progress = bed_progress_printer();
+  o.reuse_other_builds = a.reuse_other_builds;
   o.progress = print_job_progress;
   o.log = [](const std::string& m) { info(m); };
   info(fmt::format("diagnosing {} ({} conditions) against {} ({} {}), {} worker(s)", a.measured, data.rows.size(),
@@ -126,6 +127,7 @@ Runner setup(CLI::App& sub) {
   sub.add_option("--cache", a->cache, "Folder of cached simulation results (default OUT/jobs)");
   sub.add_option("--bed-cache", a->bed_cache, "Folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   sub.add_flag("--no-cache", a->no_cache, "Neither read nor write results or beds");
+  sub.add_flag("--reuse-other-builds", a->reuse_other_builds, "Reuse beds and results cached by another build of biotill (default: compute them again, the code may differ)");
   sub.add_flag("--no-confirm", a->no_confirm, "Skip the fresh runs of the extended deck");
   return [a]() { return run(*a); };
 }

@@ -18,9 +18,10 @@ void print_job_progress(const studies::Progress& p) {
   const bool new_failure = p.failed > 0 && p.failed != failures_shown;
   failures_shown = p.failed;
   if (!new_failure && p.done != p.total && p.elapsed_s < 2 && p.done % 10 != 0) return;
-  info(fmt::format("  {}/{} jobs ({} computed, {} cached, {} failed), {:.2g} jobs/s, ETA {} [{}{}]", p.done, p.total,
-                   p.computed, p.cached, p.failed, p.rate_per_s, duration_text(p.eta_s), p.last,
-                   new_failure ? " failed; no further jobs are started" : ""));
+  info(fmt::format("  {}/{} jobs ({} computed, {} cached, {} failed{}), {:.2g} jobs/s, ETA {} [{}{}]", p.done, p.total,
+                   p.computed, p.cached, p.failed,
+                   p.other_build ? fmt::format("; {} cached by another build recomputed", p.other_build) : "",
+                   p.rate_per_s, duration_text(p.eta_s), p.last, new_failure ? " failed; no further jobs are started" : ""));
 }
 
 }  // namespace biotill::cli

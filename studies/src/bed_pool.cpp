@@ -24,6 +24,7 @@ tillage::SoilBed BedPool::get(const tillage::BinSpec& spec) {
     try {
       tillage::BinSpec s = spec;
       if (!s.progress) s.progress = progress_;
+      s.reuse_other_builds = s.reuse_other_builds || reuse_;
       mine.set_value(tillage::prepare_bed(s, dir_));
     } catch (...) {
       // Kept: preparation is deterministic, so every later job of this bed

@@ -167,8 +167,10 @@ std::string deck_yaml(const DiagnosisDeck& d, const ModelExtensions& ext, const 
 
 ConditionSimulator::ConditionSimulator(DiagnosisDeck deck, const std::vector<Condition>& conditions,
                                        std::filesystem::path bed_cache,
-                                       std::function<void(const tillage::BedProgress&)> bed_progress)
-    : deck_(std::move(deck)), pool_(std::make_shared<BedPool>(std::move(bed_cache), std::move(bed_progress))) {
+                                       std::function<void(const tillage::BedProgress&)> bed_progress,
+                                       bool reuse_other_builds)
+    : deck_(std::move(deck)),
+      pool_(std::make_shared<BedPool>(std::move(bed_cache), std::move(bed_progress), reuse_other_builds)) {
   const tillage::Scale scale = tillage::scale_from_name(deck_.scale);
   const tillage::SoilPreset preset = tillage::soil_preset(deck_.soil, scale);
   tillage::rotation_from_name(deck_.rotation);

@@ -252,7 +252,7 @@ DiagnosisResult diagnose(const DiagnosisDeck& deck, const MeasuredData& data, co
   const std::size_t n = data.rows.size();
   std::vector<Condition> conditions;
   for (const auto& r : data.rows) conditions.push_back(r.condition);
-  const ConditionSimulator sim(deck, conditions, opt.bed_cache, opt.bed_progress);
+  const ConditionSimulator sim(deck, conditions, opt.bed_cache, opt.bed_progress, opt.reuse_other_builds);
   const tillage::SoilPreset preset = tillage::soil_preset(deck.soil, tillage::scale_from_name(deck.scale));
   std::vector<CandidateCause> lib =
       candidate_library(data, deck, opt.levels, preset.nominal_radius * deck.radius_scale * 1e3);
@@ -301,6 +301,7 @@ DiagnosisResult diagnose(const DiagnosisDeck& deck, const MeasuredData& data, co
   ro.workers = workers;
   ro.cache_dir = opt.cache_dir;
   ro.progress = opt.progress;
+  ro.reuse_other_builds = opt.reuse_other_builds;
   JobRunner runner(sim.fingerprint(), [&sim](const ParamMap& p) { return sim.run_job(p); }, ro);
   ModelExtensions base_ext = deck.ext;
   const double deck_idle = base_ext.idle_torque_Nm;

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "biotill/common/atomic_write.hpp"
+#include "biotill/common/build_id.hpp"
 #include "biotill/common/error.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 
@@ -60,6 +61,10 @@ bool JobRunner::load(const ParamMap& params, ResponseMap& out) const {
   if (j.is_discarded() || !j.is_object() || j.value("key_text", std::string{}) != key_text(params) ||
       !j.contains("responses") || !j["responses"].is_object())
     return false;
+  if (j.value("build", std::string{}) != build_id() && !opt_.reuse_other_builds) {
+    ++stale_;  // another build's result: computed again
+    return false;
+  }
   out.clear();
   for (const auto& [k, v] : j["responses"].items()) {
     if (!v.is_number()) return false;
@@ -73,6 +78,7 @@ void JobRunner::store(const Job& job, const ResponseMap& r, double seconds) cons
   if (f.empty()) return;
   nlohmann::json j;
   j["key_text"] = key_text(job.params);
+  j["build"] = build_id();
   j["name"] = job.name;
   j["params"] = job.params;
   nlohmann::json resp = nlohmann::json::object();
@@ -141,6 +147,7 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
   // Cached results first (cheap), so that only the jobs to compute are scheduled.
   std::vector<std::size_t> todo;
   std::vector<Job> todo_jobs;
+  stale_ = 0;
   for (const std::size_t i : unique) {
     ResponseMap r;
     if (load(jobs[i].params, r)) {
@@ -151,6 +158,8 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
       todo_jobs.push_back(jobs[i]);
     }
   }
+  stats_.other_build += stale_;
+  pr.other_build = stale_;
   const Plan p = plan(todo_jobs);
   std::vector<std::size_t> queue = p.order;  // positions in todo
   std::set<std::string> building;            // shared set-ups being built by a running job

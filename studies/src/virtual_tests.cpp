@@ -196,7 +196,7 @@ VirtualTest chisel_test(const ChiselTestOptions& opt) {
                  {"draft_trend_N_m", "N/m", "least-squares slope of the draft over the window"},
                  {"bulk_density_kg_m3", "kg/m^3", "bulk density of the prepared bed"},
                  {"particles", "-", "particles in the bed"}};
-  auto pool = std::make_shared<BedPool>(opt.bed_cache, opt.bed_progress);
+  auto pool = std::make_shared<BedPool>(opt.bed_cache, opt.bed_progress, opt.reuse_other_builds);
   const std::uint64_t seed = opt.seed;
   const BedSpecFn bed_spec = job_bed_spec(preset, sp, base, seed);
   // Jobs on one bed share its preparation (about 40 % of a quick-scale job).
@@ -266,7 +266,7 @@ VirtualTest rotary_test(const RotaryTestOptions& opt) {
                  {"draft_N", "N", "mean soil force against travel"},
                  {"vertical_N", "N", "mean vertical soil force on the blade"},
                  {"particles", "-", "particles in the bed"}};
-  auto pool = std::make_shared<BedPool>(opt.bed_cache, opt.bed_progress);
+  auto pool = std::make_shared<BedPool>(opt.bed_cache, opt.bed_progress, opt.reuse_other_builds);
   const BedSpecFn bed_spec = job_bed_spec(preset, sp, base, opt.seed);
   t.setup.key = [bed_spec](const ParamMap& params) { return tillage::bed_key(bed_spec(params, nullptr)); };
   t.setup.ready = [pool](const std::string& key) { return pool->ready(key); };

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "biotill/common/build_id.hpp"
 #include "biotill/common/error.hpp"
 #include "biotill/studies/jobs.hpp"
 #include "biotill/studies/virtual_test.hpp"
@@ -116,6 +117,36 @@ TEST(StudiesJobs, DuplicatesOnceAndFailuresAfterTheRest) {
   const auto res = r.run(jobs);
   EXPECT_EQ(calls.load(), 6);
   EXPECT_DOUBLE_EQ(res.back().at("y"), 0.1);
+  fs::remove_all(dir);
+}
+
+TEST(StudiesJobs, CacheRefusesResultsOfAnotherBuild) {
+  const fs::path dir = fresh_dir("build");
+  std::atomic<int> calls{0};
+  JobFunction fn = [&](const ParamMap& p) {
+    ++calls;
+    return ResponseMap{{"y", p.at("a")}};
+  };
+  RunnerOptions o;
+  o.cache_dir = dir;
+  const auto jobs = grid_jobs(3);
+  JobRunner(("fp"), fn, o).run(jobs);
+  EXPECT_EQ(calls.load(), 3);
+  JobRunner same("fp", fn, o);
+  same.run(jobs);
+  EXPECT_EQ(calls.load(), 3);  // this build's results are reused
+  EXPECT_EQ(same.stats().cached, 3u);
+  biotill::detail::override_build_id("biotill-other-build");
+  JobRunner other("fp", fn, o);
+  other.run(jobs);
+  EXPECT_EQ(calls.load(), 6);  // another build: computed again
+  EXPECT_EQ(other.stats().other_build, 3u);
+  biotill::detail::override_build_id("biotill-third-build");
+  o.reuse_other_builds = true;
+  JobRunner reuse("fp", fn, o);
+  reuse.run(jobs);
+  EXPECT_EQ(calls.load(), 6);  // asked for: reused
+  biotill::detail::override_build_id("");
   fs::remove_all(dir);
 }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "biotill/common/build_id.hpp"
 #include "biotill/common/error.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 
@@ -120,7 +121,7 @@ TEST(TillageBin, KeyCoversEverythingThatDefinesTheBed) {
   EXPECT_TRUE(changed([](BinSpec& s) { s.dt_fraction = 0.1; }));
   EXPECT_FALSE(changed([](BinSpec& s) { s.threads = 2; }));  // results do not depend on threads
   // The preset's values are part of the key text, not only its name.
-  const std::string text = detail::bed_key_text(tiny());
+  const std::string text = tillage::detail::bed_key_text(tiny());
   EXPECT_NE(text.find("41402"), std::string::npos);
   EXPECT_NE(text.find("2415"), std::string::npos);
 }
@@ -332,3 +333,27 @@ INSTANTIATE_TEST_SUITE_P(AllPresets, TillagePresetBed, ::testing::ValuesIn(soil_
                              if (c == '-') c = '_';
                            return n;
                          });
+
+TEST(TillageBin, CacheRefusesABedOfAnotherBuild) {
+  const fs::path dir = temp_dir("build");
+  BinSpec s = tiny();
+  const SoilBed first = prepare_bed(s, dir);
+  EXPECT_FALSE(first.from_cache);
+  EXPECT_EQ(first.build, build_id());
+  EXPECT_TRUE(prepare_bed(s, dir).from_cache);
+  biotill::detail::override_build_id("biotill-other-build");
+  const SoilBed again = prepare_bed(s, dir);  // another build: a miss, prepared again and rewritten
+  EXPECT_FALSE(again.from_cache);
+  EXPECT_EQ(again.build, "biotill-other-build");
+  biotill::detail::override_build_id("");
+  EXPECT_FALSE(prepare_bed(s, dir).from_cache);  // the file is the other build's now
+  biotill::detail::override_build_id("biotill-third-build");
+  s.reuse_other_builds = true;  // asked for: taken
+  const SoilBed reused = prepare_bed(s, dir);
+  EXPECT_TRUE(reused.from_cache);
+  expect_same(reused, first);
+  biotill::detail::override_build_id("");
+  EXPECT_FALSE(build_id().empty());
+  EXPECT_NE(build_id().find("+"), std::string::npos);
+  fs::remove_all(dir);
+}

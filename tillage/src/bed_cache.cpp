@@ -1,7 +1,8 @@
 // Bed cache: key = FNV-1a-64 of a canonical text of every input that defines
-// a bed; file = "BTBED001", u64 payload size, u64 FNV checksum, payload
-// (metadata doubles, u64 count, per particle x y z r as doubles + i32
-// material), native byte order. A foreign or corrupt file is a miss.
+// a bed; file = "BTBED002", u64 payload size, u64 FNV checksum, payload
+// (metadata doubles, u32 length + the build identity that prepared it, u64
+// count, per particle x y z r as doubles + i32 material), native byte order.
+// A foreign or corrupt file is a miss.
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -16,7 +17,7 @@ namespace biotill::tillage {
 namespace {
 // Bump when the preparation procedure or the engine changes results.
 constexpr const char* kEngineVersion = "biotill-dem-0.1.0/bed-2";
-constexpr char kMagic[8] = {'B', 'T', 'B', 'E', 'D', '0', '0', '1'};
+constexpr char kMagic[8] = {'B', 'T', 'B', 'E', 'D', '0', '0', '2'};
 
 void spec_text(std::ostream& o, const dem::ContactModelSpec& s) {
   o << int(s.normal) << ' ' << int(s.tangential) << ' ' << int(s.cohesion) << ' ' << int(s.rolling) << ' '
@@ -83,6 +84,8 @@ std::string encode_bed(const SoilBed& bed) {
   for (double v : {bed.size.length, bed.size.width, bed.size.depth, bed.dt, bed.settle_time, double(bed.contacts),
                    bed.kinetic_energy, bed.bulk_density})
     put(pl, v);
+  put(pl, std::uint32_t(bed.build.size()));
+  pl += bed.build;
   put(pl, std::uint64_t(bed.particles.size()));
   for (const auto& q : bed.particles) {
     put(pl, q.x.x), put(pl, q.x.y), put(pl, q.x.z), put(pl, q.radius);
@@ -106,6 +109,10 @@ bool decode_bed(const std::string& data, SoilBed& bed) {
   double meta[8];
   for (double& v : meta)
     if (!get(pl, at, v)) return false;
+  std::uint32_t blen = 0;
+  if (!get(pl, at, blen) || blen > 4096 || at + blen > pl.size()) return false;
+  bed.build = pl.substr(at, blen);
+  at += blen;
   std::uint64_t count = 0;
   if (!get(pl, at, count) || pl.size() != at + count * (4 * sizeof(double) + sizeof(std::int32_t))) return false;
   std::vector<BedParticle> ps(count);

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 
+#include "biotill/common/build_id.hpp"
 #include "biotill/common/error.hpp"
 #include "biotill/dem/insertion.hpp"
 #include "biotill/dem/rng.hpp"
@@ -416,9 +417,11 @@ SoilBed prepare_bed(const BinSpec& spec, const std::filesystem::path& cache_dir)
   const std::filesystem::path file = cache_dir.empty() ? std::filesystem::path{} : cache_dir / ("bed-" + bed.key + ".bin");
   if (!file.empty() && std::filesystem::exists(file)) {
     std::string data = detail::read_cache_file(file);
-    if (detail::decode_bed(data, bed)) {
-      bed.from_cache = true;
-      return bed;
+    SoilBed cached = bed;
+    // Another build's bed is prepared again unless asked: its code may differ.
+    if (detail::decode_bed(data, cached) && (cached.build == build_id() || spec.reuse_other_builds)) {
+      cached.from_cache = true;
+      return cached;
     }
   }
   auto sim = make_sim(bed.preset, bed.size, bed.dt, fill(spec, bed.preset, bed.size), spec.threads);
@@ -436,6 +439,7 @@ SoilBed prepare_bed(const BinSpec& spec, const std::filesystem::path& cache_dir)
   double mass = 0;
   for (const auto& q : bed.particles) mass += particle_mass(bed.preset, q);
   bed.bulk_density = mass / (bed.size.length * bed.size.width * bed.size.depth);
+  bed.build = build_id();
   if (!file.empty()) detail::write_cache_file(file, detail::encode_bed(bed));
   return bed;
 }

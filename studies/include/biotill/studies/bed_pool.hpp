@@ -16,8 +16,10 @@ class BedPool {
  public:
   /// progress: bed preparation progress for specs without their own (may be
   /// called from several worker threads at once).
-  explicit BedPool(std::filesystem::path dir, std::function<void(const tillage::BedProgress&)> progress = {})
-      : dir_(std::move(dir)), progress_(std::move(progress)) {}
+  /// reuse_other_builds: take beds another build cached (tillage::BinSpec).
+  explicit BedPool(std::filesystem::path dir, std::function<void(const tillage::BedProgress&)> progress = {},
+                   bool reuse_other_builds = false)
+      : dir_(std::move(dir)), progress_(std::move(progress)), reuse_(reuse_other_builds) {}
   /// The bed of `spec`, prepared once; a failed preparation is not retried:
   /// later calls rethrow its error.
   tillage::SoilBed get(const tillage::BinSpec& spec);
@@ -27,6 +29,7 @@ class BedPool {
  private:
   std::filesystem::path dir_;
   std::function<void(const tillage::BedProgress&)> progress_;
+  bool reuse_ = false;
   std::mutex mu_;
   std::map<std::string, std::shared_future<tillage::SoilBed>> beds_;
 };

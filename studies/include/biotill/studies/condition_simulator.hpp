@@ -74,7 +74,8 @@ class ConditionSimulator {
   /// width, depth) before anything runs; InputError naming the condition.
   ConditionSimulator(DiagnosisDeck deck, const std::vector<Condition>& conditions,
                      std::filesystem::path bed_cache = {},
-                     std::function<void(const tillage::BedProgress&)> bed_progress = {});
+                     std::function<void(const tillage::BedProgress&)> bed_progress = {},
+                     bool reuse_other_builds = false);
 
   /// Thread-safe, single-threaded. Idle torque included.
   ResponseMap run(const Condition& c, const ModelExtensions& ext) const;

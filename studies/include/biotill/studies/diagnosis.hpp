@@ -26,6 +26,7 @@ struct DiagnosisOptions {
   std::filesystem::path cache_dir;       ///< job results (empty: none)
   std::filesystem::path bed_cache;       ///< prepared beds (empty: memory only)
   std::function<void(const tillage::BedProgress&)> bed_progress;  ///< bed preparation progress (any thread)
+  bool reuse_other_builds = false;       ///< take beds and results another build cached
   double alpha = 0.05;                   ///< significance level (Holm-adjusted)
   double min_gain = 0.10;                ///< held-out relative RMSE must fall by at least this share
   int folds = 0;                         ///< 0: leave-one-out up to 12 rows, 10-fold above

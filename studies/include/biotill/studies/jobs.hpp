@@ -28,6 +28,7 @@ struct Progress {
   std::size_t computed = 0, cached = 0;  ///< of `done`
   std::size_t failed = 0;                ///< of `done`: threw (the batch stops starting jobs)
   std::size_t skipped = 0;               ///< not started after a failure (stop_on_failure)
+  std::size_t other_build = 0;           ///< cached results of another build, computed again
   double elapsed_s = 0;                  ///< wall time since the batch started
   double rate_per_s = 0;                 ///< computed jobs per second of wall time (0 before the first)
   double eta_s = -1;                     ///< estimated wall time left, s (-1: unknown yet)
@@ -53,10 +54,14 @@ struct RunnerOptions {
   /// After the first failed job no further job is started (the running ones
   /// finish and are cached); off: every job runs.
   bool stop_on_failure = true;
+  /// Reuse cached results that another build of biotill computed (by default
+  /// they are computed again: the code that made them may differ).
+  bool reuse_other_builds = false;
 };
 
 struct RunnerStats {
   std::size_t computed = 0, cached = 0;  ///< over every run() of this runner
+  std::size_t other_build = 0;           ///< cached results of another build computed again
   double compute_seconds = 0;            ///< summed wall time of the computed jobs
 };
 
@@ -111,6 +116,7 @@ class JobRunner {
   JobFunction fn_;
   RunnerOptions opt_;
   RunnerStats stats_;
+  mutable std::size_t stale_ = 0;  // load() misses on another build's file (serial: cached results are read first)
 };
 
 }  // namespace biotill::studies

@@ -74,6 +74,7 @@ struct ChiselTestOptions {
   std::filesystem::path bed_cache;  ///< prepared beds (empty: memory only)
   tillage::SettleCriteria settle;   ///< bed settling (part of the bed key)
   std::function<void(const tillage::BedProgress&)> bed_progress;  ///< bed preparation progress (any thread)
+  bool reuse_other_builds = false;  ///< take beds another build cached
 };
 
 /// Chisel draft test (`chisel`): the preset's DEM values as parameters
@@ -95,6 +96,7 @@ struct RotaryTestOptions {
   std::filesystem::path bed_cache;
   tillage::SettleCriteria settle;  ///< bed settling (part of the bed key)
   std::function<void(const tillage::BedProgress&)> bed_progress;  ///< bed preparation progress (any thread)
+  bool reuse_other_builds = false;  ///< take beds another build cached
   StudyEngine engine;           ///< bundled or LIGGGHTS 3.8 (engine.hpp)
 };
 

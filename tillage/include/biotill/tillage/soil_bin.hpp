@@ -86,6 +86,9 @@ struct BinSpec {
   int threads = 1;
   /// Called after every settle check (not part of the bed key).
   std::function<void(const BedProgress&)> progress;
+  /// Reuse a cached bed that another build of biotill prepared (by default
+  /// it is prepared again: the code that made it may differ). Not part of the key.
+  bool reuse_other_builds = false;
 };
 
 /// "settling: 0.42 / 5 s simulated, p99 speed 0.12 m/s (< 0.05), ..." for a terminal.
@@ -107,6 +110,7 @@ struct SoilBed {
   double kinetic_energy = 0;         ///< J at the end of settling
   double bulk_density = 0;           ///< kg/m^3 achieved: particle mass / (L W depth)
   std::string key;                   ///< cache key (hex)
+  std::string build;                 ///< build identity of the code that prepared it (common/build_id.hpp)
   bool from_cache = false;
 };
 
