@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "biotill/common/atomic_write.hpp"
+#include "biotill/common/build_id.hpp"
 #include "biotill/common/error.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 #include "commands.hpp"
@@ -100,6 +101,8 @@ Runner setup_bed(CLI::App& sub) {
       j["dt_s"] = bed.dt;
       j["from_cache"] = bed.from_cache;
       j["wall_s"] = wall;
+      j["build"] = build_id();
+      j["git_commit"] = git_commit();
       j["engine_memory_bytes"] = bytes;
       std::filesystem::create_directories(a->out);
       write_file_atomic(std::filesystem::path(a->out) / "bed.json", j.dump(1) + "\n");

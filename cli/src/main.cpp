@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "biotill/common/build_id.hpp"
 #include "biotill/common/error.hpp"
 #include "commands.hpp"
 
@@ -41,11 +42,12 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
-  CLI::App app{"biotill: from a photo of a claw to fitted contour curves (and, later, blades and tilled soil).\n"
-               "Units: millimetres for geometry and curves; SI inside the solver."};
+  CLI::App app{"biotill: from a photo of a claw to fitted curves, blade meshes, simulated tillage in virtual soil "
+               "bins, designed experiments, calibration and diagnosis.\n"
+               "Units: millimetres for geometry, curves and the CLI; SI inside the solver."};
   app.option_defaults()->always_capture_default();
   app.require_subcommand(1);
-  app.set_version_flag("--version", "biotill 0.1.0");
+  app.set_version_flag("--version", std::string("biotill ") + biotill::build_id() + " (" + biotill::git_commit() + ")");
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "Suppress progress messages on stderr");
 

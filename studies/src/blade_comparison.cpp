@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "biotill/common/atomic_write.hpp"
+#include "biotill/common/build_id.hpp"
 #include "biotill/common/error.hpp"
 #include "biotill/doe/distributions.hpp"
 #include "biotill/plot/figure.hpp"
@@ -226,6 +227,7 @@ std::vector<std::filesystem::path> write_blade_comparison(const std::filesystem:
   s["steady_revolutions"] = spec.rotary.steady_revolutions;
   s["confidence"] = r.confidence;
   s["wall_s"] = r.wall_s;
+  s["build"] = build_id();
   for (const auto& t : r.torques) {
     nlohmann::json o;
     o["blade"] = t.blade;
