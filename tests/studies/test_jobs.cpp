@@ -10,6 +10,7 @@
 
 #include "biotill/common/build_id.hpp"
 #include "biotill/common/error.hpp"
+#include "biotill/studies/bed_pool.hpp"
 #include "biotill/studies/jobs.hpp"
 #include "biotill/studies/virtual_test.hpp"
 
@@ -211,4 +212,33 @@ TEST(StudiesJobs, SharedSetupBuildersRunFirstAndResultsDoNotChange) {
   };
   JobRunner throwing("fp", fn, o);
   EXPECT_EQ(throwing.schedule(jobs), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
+}
+
+TEST(StudiesBedPool, AFailedBedIsNotPreparedAgain) {
+  // A bed that cannot settle in its time: the first job prepares it and
+  // fails; every later job of that bed gets the same error at once.
+  tillage::BinSpec s;
+  s.size = tillage::BinSize{0.15, 0.12, 0.08};
+  s.settle.min_time = 0;
+  s.settle.max_time = 0.04;  // still falling
+  int checks = 0;
+  s.progress = [&](const tillage::BedProgress&) { ++checks; };
+  BedPool pool({});
+  std::string first;
+  try {
+    pool.get(s);
+  } catch (const NumericalError& e) {
+    first = e.what();
+  }
+  EXPECT_NE(first.find("not settled after"), std::string::npos) << first;
+  const int after_first = checks;
+  EXPECT_GT(after_first, 0);
+  std::string second;
+  try {
+    pool.get(s);
+  } catch (const NumericalError& e) {
+    second = e.what();
+  }
+  EXPECT_EQ(second, first);
+  EXPECT_EQ(checks, after_first);  // no second preparation
 }
