@@ -12,6 +12,7 @@
 #include "biotill/imaging/extract.hpp"
 #include "biotill/imaging/photo_io.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 
 namespace biotill::cli {
 
@@ -32,9 +33,9 @@ std::function<const blades::ClawInput*()> add_claw_options(CLI::App& sub) {
   sub.add_option("--from-photo", a->photo, "Photo of the claw: runs extract and fits the aligned edges (empty: none)")
       ->group(g);
   sub.add_option("--length-mm", a->length_mm, "With --from-photo: the claw's tip-to-base chord, mm")
-      ->check(CLI::NonNegativeNumber)->group(g);
+      ->check(non_negative())->group(g);
   sub.add_option("--mm-per-px", a->mm_per_px, "With --from-photo: scale in mm per pixel (0: use --length-mm)")
-      ->check(CLI::NonNegativeNumber)->group(g);
+      ->check(non_negative())->group(g);
   sub.add_option("--model-outer", a->model_outer, "With --from-photo: model for the outer edge (seed 000: poly:6)")
       ->group(g);
   sub.add_option("--model-inner", a->model_inner, "With --from-photo: model for the inner edge (seed 000: poly:4)")

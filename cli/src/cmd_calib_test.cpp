@@ -18,6 +18,7 @@
 #include "biotill/tillage/slide_plate.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "soil_bin_args.hpp"
 
 namespace biotill::cli {
@@ -167,14 +168,14 @@ Runner setup_calib(CLI::App& sub) {
   add_settle_options(sub, a->settle);
   sub.add_option("--threads", a->threads, "OpenMP threads (results do not depend on it)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub.add_option("--cache", a->cache, "chisel: folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   sub.add_flag("--no-cache", a->no_cache, "chisel: prepare the bed without reading or writing the cache");
   sub.add_flag("--reuse-other-builds", a->reuse_other_builds, "chisel: reuse beds cached by another build of biotill (default: prepare them again, the code may differ)");
   sub.add_option("--vtk-interval", a->vtk_interval,
                  "Simulated seconds between VTK snapshots (soil + tool meshes) in OUT/vtk for ParaView; 0: none")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   sub.add_option("--out", a->out, "Output folder: summary.json, timeseries.csv, PNG plots, vtk/")->required();
   return [a]() -> int {
     const bool chisel = a->test == "chisel";

@@ -14,6 +14,7 @@
 #include "biotill/studies/report.hpp"
 #include "biotill/studies/virtual_test.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "engine_args.hpp"
 #include "job_progress.hpp"
 #include "soil_bin_args.hpp"
@@ -150,7 +151,7 @@ Runner setup(CLI::App& sub) {
   sub.add_option("--depth", a->depth_mm, "chisel/rotary: working depth, mm (rotary default 100)")->capture_default_str();
   sub.add_option("--speed", a->speed, "chisel/rotary: travel speed, m/s (rotary default 0.5)")->capture_default_str();
   sub.add_option("--blade", a->blade, "rotary: blade type (it245, ...) or mesh file (mm)")->capture_default_str();
-  sub.add_option("--rpm", a->rpm, "rotary: shaft speed, rev/min")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--rpm", a->rpm, "rotary: shaft speed, rev/min")->capture_default_str()->check(positive());
   sub.add_option("--entry", a->entry_mm, "chisel: start of the steady window, mm of travel (0 = 0.25 x bin length)")
       ->capture_default_str();
   sub.add_option("--steady", a->steady_mm, "chisel: length of the steady window, mm (0 = 0.4 x bin length)")
@@ -161,7 +162,7 @@ Runner setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--workers", a->workers, "Parallel jobs (each single-threaded); results do not depend on it")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub.add_option("--cache", a->cache, "Folder of cached job results (default OUT/jobs)");
   sub.add_option("--bed-cache", a->bed_cache, "chisel: folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   add_settle_options(sub, a->settle);
@@ -170,12 +171,12 @@ Runner setup(CLI::App& sub) {
   sub.add_option("--alpha", a->alpha, "Significance level of the screening t test")->capture_default_str();
   sub.add_option("--max-factors", a->max_factors, "Most significant factors carried into ascent and CCD (seed 000: 5; 5 factors = a 47-run CCD)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub.add_option("--ascent-step", a->ascent_step, "Reference factor's step, coded units (screening half-ranges)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  sub.add_option("--ascent-steps", a->ascent_steps, "Most ascent steps")->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--centre", a->centre, "CCD centre replicates (seed 000: 5; each a new bed for the chisel)")->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->check(positive());
+  sub.add_option("--ascent-steps", a->ascent_steps, "Most ascent steps")->capture_default_str()->check(positive());
+  sub.add_option("--centre", a->centre, "CCD centre replicates (seed 000: 5; each a new bed for the chisel)")->capture_default_str()->check(non_negative());
   add_engine_options(sub, a->engine);
   sub.add_option("--out", a->out,
                  "Output folder: report.md, CSVs, PNGs, calibrated.yaml, summary.json; liggghts/job-KEY/ cases with "

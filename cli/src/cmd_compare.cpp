@@ -13,6 +13,7 @@
 #include "biotill/tillage/rotary.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "soil_bin_args.hpp"
 
 namespace biotill::cli {
@@ -40,8 +41,8 @@ Runner setup_compare(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--scale", a->scale, "quick (larger particles, small bin) or paper")->capture_default_str();
   sub.add_option("--bin", a->bin, "Bin size LENGTHxWIDTHxDEPTH in mm (default: the preset's at this scale)");
-  sub.add_option("--rpm", a->rpm, "Shaft speed, rev/min")->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--speed", a->speed, "Forward speed, m/s")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--rpm", a->rpm, "Shaft speed, rev/min")->capture_default_str()->check(positive());
+  sub.add_option("--speed", a->speed, "Forward speed, m/s")->capture_default_str()->check(positive());
   sub.add_option("--depth", a->depth_mm, "Tillage depth below the surface, mm")->capture_default_str();
   sub.add_option("--rotation", a->rotation, "forward (down-cut) or reverse")->capture_default_str();
   sub.add_option("--beds", a->beds, "Bed realisations (seeds SEED .. SEED + BEDS - 1), each run by every blade")

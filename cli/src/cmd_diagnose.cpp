@@ -14,6 +14,7 @@
 #include "biotill/studies/diagnosis_report.hpp"
 #include "biotill/studies/model_extensions.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "job_progress.hpp"
 #include "soil_bin_args.hpp"
 
@@ -110,7 +111,7 @@ Runner setup(CLI::App& sub) {
                  "cases with the deck's engine: liggghts");
   sub.add_option("--workers", a->workers, "Parallel simulations (each single-threaded); results do not depend on it")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub.add_option("--candidates", a->candidates,
                  "Comma-separated candidate causes to test (default all: idle-torque, roller, stones, adhesion, "
                  "plough-pan, strain-rate)");
@@ -119,7 +120,7 @@ Runner setup(CLI::App& sub) {
                  "(4 x seed 001 bonds), rate-beta (2)");
   sub.add_option("--folds", a->folds, "Cross-validation folds (0: leave-one-out up to 12 rows, 10 above)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   sub.add_option("--alpha", a->alpha, "Significance level (Holm-adjusted over the candidates)")->capture_default_str();
   sub.add_option("--min-gain", a->min_gain, "Least fall of the held-out error for a cause to be named (0.1 = 10 %)")
       ->capture_default_str();

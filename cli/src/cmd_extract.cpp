@@ -11,6 +11,7 @@
 #include "biotill/imaging/extract_output.hpp"
 #include "biotill/imaging/photo_io.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "extract_fits.hpp"
 
 namespace biotill::cli {
@@ -42,19 +43,19 @@ Runner setup(CLI::App& sub) {
   sub.add_option("--threshold-value", a->threshold_value, "Grey level for --threshold fixed (0..255)")
       ->check(CLI::Range(0.0, 255.0))->group(g1);
   sub.add_option("--adaptive-block", a->adaptive_block, "Adaptive threshold block size, px (odd; 0 = short side / 8)")
-      ->check(CLI::NonNegativeNumber)->group(g1);
+      ->check(non_negative())->group(g1);
   sub.add_option("--adaptive-offset", a->adaptive_offset, "Adaptive threshold offset from the local mean, grey levels")
       ->group(g1);
   sub.add_option("--polarity", a->polarity, "Object darker (dark) or lighter (light) than the background; auto = "
                                             "decide from the image border")
       ->check(CLI::IsMember({"auto", "dark", "light"}))->group(g1);
   sub.add_option("--presmooth", a->presmooth, "Gaussian sigma before thresholding, px (0 = none)")
-      ->check(CLI::NonNegativeNumber)->group(g1);
+      ->check(non_negative())->group(g1);
   auto* g2 = "Mask clean-up";
   sub.add_option("--morphology", a->morphology, "none | open | close | open-close | close-open")
       ->check(CLI::IsMember({"none", "open", "close", "open-close", "close-open"}))->group(g2);
   sub.add_option("--kernel", a->kernel, "Morphology kernel (ellipse) size, px (odd; 0 = short side / 250, >= 3)")
-      ->check(CLI::NonNegativeNumber)->group(g2);
+      ->check(non_negative())->group(g2);
   sub.add_flag("--no-fill-holes", a->no_fill, "Do not fill holes inside the object")->group(g2);
   sub.add_flag("--keep-largest", a->keep_largest, "With several similar objects, keep the largest instead of failing")
       ->group(g2);
@@ -62,13 +63,13 @@ Runner setup(CLI::App& sub) {
                  "A second object with this fraction of the largest's area counts as 'several objects'")
       ->check(CLI::Range(0.0, 1.0))->group(g2);
   sub.add_option("--min-area", a->min_area, "Regions smaller than this are specks, px^2")
-      ->check(CLI::PositiveNumber)->group(g2);
+      ->check(positive())->group(g2);
   auto* g3 = "Edges";
   sub.add_option("--canny-low", a->canny_low, "Canny low hysteresis threshold (stage image)")->group(g3);
   sub.add_option("--canny-high", a->canny_high, "Canny high hysteresis threshold (stage image)")->group(g3);
   sub.add_flag("--no-subpixel", a->no_subpixel, "Keep the traced pixel outline (no sub-pixel refinement)")->group(g3);
   sub.add_option("--edge-sigma", a->edge_sigma, "Gaussian sigma of the grey image for sub-pixel edges, px")
-      ->check(CLI::NonNegativeNumber)->group(g3);
+      ->check(non_negative())->group(g3);
   sub.add_option("--edge-search", a->edge_search, "Half-length of the sub-pixel search along the normal, px")
       ->check(CLI::Range(1.0, 50.0))->group(g3);
   sub.add_option("--corner-scale", a->corner_scale, "Scale of the tip/base-corner detector, fraction of the perimeter")
@@ -76,12 +77,12 @@ Runner setup(CLI::App& sub) {
   sub.add_option("--min-corner", a->min_corner, "Least turning angle of a tip or base corner, degrees")
       ->check(CLI::Range(5.0, 170.0))->group(g3);
   sub.add_option("--base-trim", a->base_trim, "Edge length dropped next to each base corner, px")
-      ->check(CLI::NonNegativeNumber)->group(g3);
+      ->check(non_negative())->group(g3);
   auto* g4 = "Scale and output";
   sub.add_option("--mm-per-px", a->mm_per_px, "Scale, mm per pixel (0 = not given)")
-      ->check(CLI::NonNegativeNumber)->group(g4);
+      ->check(non_negative())->group(g4);
   sub.add_option("--length-mm", a->length_mm, "Tip-to-base chord length, mm, sets the scale (0 = not given)")
-      ->check(CLI::NonNegativeNumber)->group(g4);
+      ->check(non_negative())->group(g4);
   sub.add_option("--preview-px", a->preview_px, "Long side of stage images, overlay and montage tiles, px")
       ->check(CLI::Range(200, 20000))->group(g4);
   sub.add_option("--fit-outer", a->fit_outer, "Also fit the aligned outer edge with this model (e.g. poly:6); "

@@ -10,6 +10,7 @@
 #include "biotill/geometry/checks.hpp"
 #include "biotill/geometry/mesh_io.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 
 namespace biotill::cli {
 
@@ -25,7 +26,7 @@ Runner setup_mesh_check(CLI::App& sub) {
   auto a = std::make_shared<MeshCheckArgs>();
   sub.add_option("file", a->file, "Mesh file (STL, OBJ, PLY or any format assimp reads), millimetres")->required();
   sub.add_option("--density", a->density, "Material density for the mass, kg/m^3 (65Mn steel: 7850)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub.add_flag("--json", a->json, "Print the report as JSON instead of text");
   return [a]() -> int {
     const geometry::TriMesh m = geometry::read_mesh(a->file);

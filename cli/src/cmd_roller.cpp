@@ -9,6 +9,7 @@
 #include "biotill/common/error.hpp"
 #include "biotill/common/staging_dir.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 
 namespace biotill::cli {
 
@@ -35,7 +36,7 @@ Runner setup_roller(CLI::App& sub) {
   auto* op = sub.add_option("--per-flange", a->per_flange, "Blades per flange (evenly spaced in phase)")
                  ->check(CLI::Range(1, 12));
   auto* os = sub.add_option("--flange-spacing", a->spacing, "Distance between flanges along the shaft, mm")
-                 ->check(CLI::PositiveNumber);
+                 ->check(positive());
   auto* oh = sub.add_option("--phase-step", a->phase, "Phase increment from one flange to the next, degrees");
   auto* ohd = sub.add_option("--hands", a->hands,
                              "alternate (right/left within a flange), split (left half left, right half right), "

@@ -15,6 +15,7 @@
 #include "biotill/dem/liggghts_run.hpp"
 #include "biotill/dem/run.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "engine_args.hpp"
 
 namespace biotill::cli {
@@ -81,7 +82,7 @@ Runner setup_sim(CLI::App& sub) {
   sub.add_flag("--resume", a->resume,
                "Continue from the last checkpoint in --out (same deck and output intervals as the first run)");
   sub.add_option("--threads", a->threads, "OpenMP threads (0: the deck's 'threads'); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   sub.add_option("--steps", a->steps,
                  "Pause after this many steps of this call (-1: run to the deck's duration), writing a checkpoint "
                  "there; continue with --resume")

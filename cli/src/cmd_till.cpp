@@ -19,6 +19,7 @@
 #include "biotill/tillage/rotary_liggghts.hpp"
 #include "biotill/tillage/soil_bin.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "engine_args.hpp"
 #include "soil_bin_args.hpp"
 #include "till_deck.hpp"
@@ -45,8 +46,8 @@ Runner setup_till(CLI::App& sub) {
                  "command line wins");
   sub.add_option("--blade", a->blade, "Blade type of `biotill blade` (it245, it225, ...) or a mesh file in mm")
       ->capture_default_str();
-  sub.add_option("--rpm", a->rpm, "Shaft speed, rev/min")->capture_default_str()->check(CLI::PositiveNumber);
-  sub.add_option("--speed", a->speed, "Forward speed, m/s")->capture_default_str()->check(CLI::PositiveNumber);
+  sub.add_option("--rpm", a->rpm, "Shaft speed, rev/min")->capture_default_str()->check(positive());
+  sub.add_option("--speed", a->speed, "Forward speed, m/s")->capture_default_str()->check(positive());
   sub.add_option("--depth", a->depth_mm, "Tillage depth below the surface, mm")->capture_default_str();
   sub.add_option("--soil", a->soil,
                  "Soil preset (yrd-loam, tobacco-clay, sandy-loam-stones, xinjiang-sand, hm-cohesive-loam; only "
@@ -61,7 +62,7 @@ Runner setup_till(CLI::App& sub) {
       ->check(CLI::Range(0.1, 10.0));
   sub.add_option("--threads", a->threads, "OpenMP threads (results do not depend on it)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub.add_option("--cache", a->cache, "Folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   sub.add_flag("--no-cache", a->no_cache, "Prepare the bed without reading or writing the cache");
   sub.add_flag("--reuse-other-builds", a->reuse_other_builds, "Reuse beds cached by another build of biotill (default: prepare them again, the code may differ)");
@@ -71,13 +72,13 @@ Runner setup_till(CLI::App& sub) {
   sub.add_option("--blade-count", a->blade_count,
                  "Blades on the mesh given in --blade (a roller file): torque per blade = shaft torque / count")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub.add_option("--blades-per-flange", a->per_flange, "Blades per flange, for the bite length")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub.add_option("--steady-revolutions", a->steady, "Revolutions averaged after the skipped first bite")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   sub.add_option("--wall-slots", a->wall_slots,
                  "Simultaneous wall contacts per particle (1..32); raise it when a finely sampled blade edge "
                  "touches a particle at more vertices")
@@ -85,7 +86,7 @@ Runner setup_till(CLI::App& sub) {
       ->check(CLI::Range(1, 32));
   sub.add_option("--vtk-frames", a->vtk_frames, "VTK snapshots (soil + blade) over the run into OUT/vtk; 0: none")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   add_engine_options(sub, a->engine);
   add_settle_options(sub, a->settle);
   sub.add_option("--out", a->out,

@@ -1,5 +1,7 @@
 #include "engine_args.hpp"
 
+#include "number_checks.hpp"
+
 #include "biotill/common/error.hpp"
 
 namespace biotill::cli {
@@ -10,7 +12,7 @@ void add_engine_options(CLI::App& sub, EngineArgs& a) {
       ->check(CLI::IsMember({"bundled", "liggghts"}));
   sub.add_option("--np", a.np, "LIGGGHTS MPI processes (--engine liggghts)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
 }
 
 void check_bundled_np(const EngineArgs& a, const std::string& command, const std::string& hint) {

@@ -86,3 +86,20 @@ TEST(CompareCli, InputErrorsBeforeAnyBed) {
   EXPECT_NE(beds.err.find("--beds"), std::string::npos) << beds.err;
   EXPECT_FALSE(fs::exists(out));
 }
+
+TEST(CliNumbers, ANonPositiveValueIsNamedPlainly) {
+  const fs::path out = fresh("num");
+  const std::vector<std::pair<std::string, std::string>> cases = {{"till --rpm 0", "--rpm"},
+                                                                   {"till --speed -1", "--speed"},
+                                                                   {"till --threads 0", "--threads"},
+                                                                   {"compare --blade it245 --blade it225 --rpm nan", "--rpm"}};
+  for (const auto& [args, name] : cases) {
+    auto r = run_cli(args + " --no-cache --out " + out.string());
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.err.find(name + ": "), std::string::npos) << args << ": " << r.err;
+    EXPECT_TRUE(r.err.find("is not > 0") != std::string::npos || r.err.find("is not a finite number") != std::string::npos)
+        << args << ": " << r.err;
+    EXPECT_EQ(r.err.find("1797693"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
