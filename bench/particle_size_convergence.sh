@@ -54,7 +54,7 @@ for d in diams:
         t0, t1 = m["drive_torque_window_begin"]["value"], m["drive_torque_window_end"]["value"]
         per = (t1 - t0) / steady
         bites = [[] for _ in range(steady)]
-        for r in csv.DictReader(open(f"{dd}/timeseries.csv")):
+        for r in csv.DictReader(l for l in open(f"{dd}/timeseries.csv") if not l.startswith("#")):
             t = float(r["t_s"])
             if t0 <= t <= t1:
                 bites[min(steady - 1, int((t - t0) / per))].append(float(r["drive_torque_Nm"]))
