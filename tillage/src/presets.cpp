@@ -188,10 +188,10 @@ SoilPreset xinjiang_sand(Scale s) {
 SoilPreset hm_cohesive_loam(Scale s) {
   SoilPreset p;
   p.name = "hm-cohesive-loam";
-  p.title = "issue 8 benchmark loam (Hertz-Mindlin + SJKR cohesion + EPSD2 rolling; LIGGGHTS-exportable)";
-  p.provenance = "issue 8 benchmark soil: seed 000 (Zhao et al. 2026, INMATEH 78) Table 2 initial values with "
+  p.title = "benchmark loam: seed 000 Table 2 initial values with Hertz-Mindlin, SJKR cohesion and EPSD2 rolling (LIGGGHTS-exportable)";
+  p.provenance = "benchmark soil: seed 000 (Zhao et al. 2026, INMATEH 78) Table 2 initial values with "
                  "Hertz-Mindlin instead of the hysteretic spring; Table 1 bulk density";
-  // Table 2: rho 2600, nu 0.37; E = 5 MPa (issue 8; Table 2's G 1.82 MPa gives 2G(1 + nu) = 4.99 MPa).
+  // Table 2: rho 2600, nu 0.37; E = 5 MPa (rounded: Table 2's G 1.82 MPa gives 2G(1 + nu) = 4.99 MPa).
   p.materials.push_back(Material{"soil", 2600, 5.0e6, 0.37, 0});
   p.materials.push_back(mat("steel", 7865, 7.9e10, 0.3));  // Table 2 steel: rho 7865, G 79 GPa, nu 0.3
   p.tool_material = 1;
@@ -209,12 +209,12 @@ SoilPreset hm_cohesive_loam(Scale s) {
   p.layers = {{"soil", 0, 0.25, 0, false}};
   p.bulk_density = 1563;                        // Table 1 wet bulk density
   p.bin = BinSize{2.0, 0.6, 0.25};              // seed 000 section 5.1, as yrd-loam
-  p.notes = {"laws chosen for LIGGGHTS 3.8 (issue 8), not seed 000's: Hertz-Mindlin instead of the hysteretic spring "
+  p.notes = {"laws chosen so that LIGGGHTS 3.8 reproduces them exactly, not seed 000's: Hertz-Mindlin instead of the hysteretic spring "
              "(Table 2 yield strength 70000 Pa, damping 0.05 and stiffness factor 0.95 unused), SJKR instead of "
              "EDEM Linear Cohesion, EPSD2 instead of EDEM standard rolling",
              "Table 2 initial values (friction 0.5, rolling 0.28 / 0.17, cohesion 10540 / 1500 J/m^3), not the "
              "section 2.3 calibration that yrd-loam uses",
-             "E = 5 MPa as issue 8 gives it (Table 2: G = 1.82 MPa, E = 2G(1 + nu) = 4.99 MPa)"};
+             "E = 5 MPa, rounded (Table 2: G = 1.82 MPa, E = 2G(1 + nu) = 4.99 MPa)"};
   if (s == Scale::quick) apply_quick(p, 0.2), p.layers[0].bottom = 0.2;
   return p;
 }
