@@ -1,8 +1,7 @@
 #include "engine_args.hpp"
 
-#include "number_checks.hpp"
-
 #include "biotill/common/error.hpp"
+#include "number_checks.hpp"
 
 namespace biotill::cli {
 
