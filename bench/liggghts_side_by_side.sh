@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Side-by-side benchmark of issue 8: the same deck in biotill (`biotill sim`,
+# Side-by-side benchmark: the same deck in biotill (`biotill sim`,
 # THREADS threads) and in LIGGGHTS 3.8 (`biotill sim --engine liggghts`,
 # `mpirun -np NP`), on the same cores. The case: N spheres r = 4 mm
 # (density 2600, E = 5 MPa, Poisson 0.37; soil-soil e 0.22, mu 0.5, EPSD2

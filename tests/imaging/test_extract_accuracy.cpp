@@ -1,4 +1,4 @@
-// Acceptance of issue 2 on generated photos with known edges: mean distance
+// Accuracy on generated photos with known edges: mean distance
 // extracted -> true edge <= 0.5 px (clean) / 1.0 px (noisy JPEG), inner and
 // outer never swapped, >= 90 % of each true edge within 2 px.
 #include <gtest/gtest.h>

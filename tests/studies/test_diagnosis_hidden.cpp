@@ -1,4 +1,4 @@
-// Hidden-effect tests of `diagnose` (issue 7): "measured" data are simulated
+// Hidden-effect tests of `diagnose`: "measured" data are simulated
 // with one mechanism the base deck lacks, plus 2 % Gaussian measurement
 // noise; the diagnosis must name that mechanism (not another) and cut the
 // held-out error by at least half, for three noise seeds each. Negative
