@@ -27,8 +27,8 @@ struct BedArgs {
   double radius_scale = 1;
   int threads = 1;
   std::uint64_t seed = 1;
-  bool no_cache = false, reuse_other_builds = false;
-  std::map<std::string, std::string> settle;
+  bool no_cache = false;
+  BedPreparationArgs bed_prep;
 };
 
 Runner setup_bed(CLI::App& sub) {
@@ -51,8 +51,7 @@ Runner setup_bed(CLI::App& sub) {
       ->check(CLI::Range(1, 1024));
   sub.add_option("--cache", a->cache, "Folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   sub.add_flag("--no-cache", a->no_cache, "Prepare the bed without reading or writing the cache");
-  sub.add_flag("--reuse-other-builds", a->reuse_other_builds, "Reuse beds cached by another build of biotill (default: prepare them again, the code may differ)");
-  add_settle_options(sub, a->settle);
+  add_bed_preparation_options(sub, a->bed_prep);
   sub.add_option("--out", a->out, "Optional: write bed.json (what the bed holds, SI units) into this folder");
   return [a]() -> int {
     tillage::BinSpec bs;
@@ -63,9 +62,7 @@ Runner setup_bed(CLI::App& sub) {
     bs.count = a->count;
     bs.radius_scale = a->radius_scale;
     bs.threads = a->threads;
-    bs.settle = settle_from_options(a->settle);
-    bs.progress = bed_progress_printer();
-    bs.reuse_other_builds = a->reuse_other_builds;
+    apply_bed_preparation(a->bed_prep, bs);
     const tillage::SoilBed plan = tillage::planned_bed(bs);  // input errors before the preparation
     if (!a->out.empty() && std::filesystem::exists(a->out) && !std::filesystem::is_directory(a->out))
       throw IoError("--out '" + a->out + "' is a file, not a folder");

@@ -29,10 +29,10 @@ struct CalibArgs {
   std::string test, soil = "yrd-loam", scale = "quick", out, bin, cache;
   double depth_mm = 220, speed = 0.94, vtk_interval = 0.05;
   std::vector<double> normal_kpa;
-  bool no_cache = false, reuse_other_builds = false;
+  bool no_cache = false;
   int threads = 1;
   std::uint64_t seed = 1;
-  std::map<std::string, std::string> settle;
+  BedPreparationArgs bed_prep;
 };
 
 std::filesystem::path bed_cache(const CalibArgs& a) { return bed_cache_dir(a.cache, a.no_cache); }
@@ -57,9 +57,7 @@ int run_chisel(const CalibArgs& a, const tillage::SoilPreset& preset) {
   bs.size = a.bin.empty() ? tillage::chisel_bin(preset) : parse_bin_mm(a.bin);
   bs.seed = a.seed;
   bs.threads = a.threads;
-  bs.settle = settle_from_options(a.settle);
-  bs.progress = bed_progress_printer();
-  bs.reuse_other_builds = a.reuse_other_builds;
+  apply_bed_preparation(a.bed_prep, bs);
   tillage::ChiselSpec cs;
   cs.depth = a.depth_mm * 1e-3;
   cs.speed = a.speed;
@@ -165,13 +163,12 @@ Runner setup_calib(CLI::App& sub) {
                  "(default 2)")
       ->delimiter(',');
   sub.add_option("--seed", a->seed, "Seed of the particle insertion")->capture_default_str();
-  add_settle_options(sub, a->settle);
+  add_bed_preparation_options(sub, a->bed_prep);
   sub.add_option("--threads", a->threads, "OpenMP threads (results do not depend on it)")
       ->capture_default_str()
       ->check(positive());
   sub.add_option("--cache", a->cache, "chisel: folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   sub.add_flag("--no-cache", a->no_cache, "chisel: prepare the bed without reading or writing the cache");
-  sub.add_flag("--reuse-other-builds", a->reuse_other_builds, "chisel: reuse beds cached by another build of biotill (default: prepare them again, the code may differ)");
   sub.add_option("--vtk-interval", a->vtk_interval,
                  "Simulated seconds between VTK snapshots (soil + tool meshes) in OUT/vtk for ParaView; 0: none")
       ->capture_default_str()

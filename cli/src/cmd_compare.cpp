@@ -26,8 +26,8 @@ struct CompareArgs {
   double rpm = 240, speed = 0.5, depth_mm = 100, confidence = 0.95, radius_scale = 1;
   int beds = 3, steady = 2, threads = 1, wall_slots = 32;
   std::uint64_t seed = 1;
-  bool no_cache = false, reuse_other_builds = false;
-  std::map<std::string, std::string> settle;
+  bool no_cache = false;
+  BedPreparationArgs bed_prep;
 };
 
 Runner setup_compare(CLI::App& sub) {
@@ -65,8 +65,7 @@ Runner setup_compare(CLI::App& sub) {
       ->check(CLI::Range(1, 1024));
   sub.add_option("--cache", a->cache, "Folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   sub.add_flag("--no-cache", a->no_cache, "Prepare the beds without reading or writing the cache");
-  sub.add_flag("--reuse-other-builds", a->reuse_other_builds, "Reuse beds cached by another build of biotill (default: prepare them again, the code may differ)");
-  add_settle_options(sub, a->settle);
+  add_bed_preparation_options(sub, a->bed_prep);
   sub.add_option("--out", a->out, "Output folder: compare.json, compare_runs.csv, torque_vs_angle.png")->required();
   return [a]() -> int {
     studies::BladeComparisonSpec spec;
@@ -77,9 +76,7 @@ Runner setup_compare(CLI::App& sub) {
     spec.bed.seed = a->seed;
     spec.bed.radius_scale = a->radius_scale;
     spec.bed.threads = a->threads;
-    spec.bed.settle = settle_from_options(a->settle);
-    spec.bed.progress = bed_progress_printer();
-    spec.bed.reuse_other_builds = a->reuse_other_builds;
+    apply_bed_preparation(a->bed_prep, spec.bed);
     spec.beds = a->beds;
     if (!(a->confidence > 0 && a->confidence < 1))
       throw InputError(fmt::format("--confidence = {}: must be in (0, 1)", a->confidence));

@@ -32,11 +32,11 @@ struct TillArgs {
   std::string blade = "it245", soil = "yrd-loam", scale = "quick", rotation = "forward", out, bin, cache, roller,
       deck;
   double rpm = 240, speed = 0.5, depth_mm = 100, radius_scale = 1;
-  bool no_cache = false, reuse_other_builds = false;
+  bool no_cache = false;
   int threads = 1, wall_slots = 16, blade_count = 1, per_flange = 1, steady = 1, vtk_frames = 20;
   std::uint64_t seed = 1;
   EngineArgs engine;
-  std::map<std::string, std::string> settle;
+  BedPreparationArgs bed_prep;
 };
 
 Runner setup_till(CLI::App& sub) {
@@ -65,7 +65,6 @@ Runner setup_till(CLI::App& sub) {
       ->check(positive());
   sub.add_option("--cache", a->cache, "Folder of prepared beds (default $XDG_CACHE_HOME/biotill/beds)");
   sub.add_flag("--no-cache", a->no_cache, "Prepare the bed without reading or writing the cache");
-  sub.add_flag("--reuse-other-builds", a->reuse_other_builds, "Reuse beds cached by another build of biotill (default: prepare them again, the code may differ)");
   sub.add_option("--roller", a->roller,
                  "Till with a roller of --blade blades instead of one: seed000 (10 blades, double spiral, 0.8 m) "
                  "or seed002 (herringbone); the bin is widened to fit unless --bin is given");
@@ -88,7 +87,7 @@ Runner setup_till(CLI::App& sub) {
       ->capture_default_str()
       ->check(non_negative());
   add_engine_options(sub, a->engine);
-  add_settle_options(sub, a->settle);
+  add_bed_preparation_options(sub, a->bed_prep);
   sub.add_option("--out", a->out,
                  "Output folder: timeseries.csv, torque_vs_angle.csv, disturbed_profiles.csv, blade_wear.csv, "
                  "summary.json, PNG plots, vtk/; liggghts/ with --engine liggghts (required, here or in the deck)");
@@ -103,9 +102,7 @@ Runner setup_till(CLI::App& sub) {
     bs.seed = a->seed;
     bs.radius_scale = a->radius_scale;
     bs.threads = a->threads;
-    bs.settle = settle_from_options(a->settle);
-    bs.progress = bed_progress_printer();
-    bs.reuse_other_builds = a->reuse_other_builds;
+    apply_bed_preparation(a->bed_prep, bs);
     tillage::RotarySpec rs;
     // Blade types get the DEM mesh settings (no bevel, coarser bend facets,
     // docs/tillage.md); a mesh file is used as it is.

@@ -44,6 +44,18 @@ tillage::SettleCriteria settle_from_options(const std::map<std::string, std::str
   return c;
 }
 
+void add_bed_preparation_options(CLI::App& sub, BedPreparationArgs& a) {
+  sub.add_flag("--reuse-other-builds", a.reuse_other_builds,
+               "Reuse beds cached by another build of biotill (default: prepare them again, the code may differ)");
+  add_settle_options(sub, a.settle);
+}
+
+void apply_bed_preparation(const BedPreparationArgs& a, tillage::BinSpec& spec) {
+  spec.settle = settle_from_options(a.settle);
+  spec.progress = bed_progress_printer();
+  spec.reuse_other_builds = a.reuse_other_builds;
+}
+
 std::function<void(const tillage::BedProgress&)> bed_progress_printer() {
   using Clock = std::chrono::steady_clock;
   struct State {

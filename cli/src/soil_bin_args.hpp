@@ -27,6 +27,18 @@ void add_settle_options(CLI::App& sub, std::map<std::string, std::string>& texts
 /// Criteria from the texts (defaults for the rest); InputError naming the
 /// option, value, unit and range.
 tillage::SettleCriteria settle_from_options(const std::map<std::string, std::string>& texts);
+/// How the commands that prepare a bed (till, bed, compare, calib-test)
+/// prepare it: the --settle-* texts and the cache's build rule.
+struct BedPreparationArgs {
+  std::map<std::string, std::string> settle;  ///< --settle-* texts by key
+  bool reuse_other_builds = false;            ///< --reuse-other-builds
+};
+/// --reuse-other-builds, then the --settle-* options (add_settle_options).
+void add_bed_preparation_options(CLI::App& sub, BedPreparationArgs& a);
+/// The settle criteria, the progress printer and the cache's build rule into
+/// `spec`; InputError naming a bad --settle-* value.
+void apply_bed_preparation(const BedPreparationArgs& a, tillage::BinSpec& spec);
+
 /// One progress line per settle check on stderr (info()), at most every 2 s
 /// of wall time and at the end of each stage.
 std::function<void(const tillage::BedProgress&)> bed_progress_printer();

@@ -50,9 +50,9 @@ fs::path JobRunner::cache_file(const ParamMap& params) const {
   return opt_.cache_dir.empty() ? fs::path{} : opt_.cache_dir / ("job-" + key(params) + ".json");
 }
 
-bool JobRunner::load(const ParamMap& params, ResponseMap& out) const {
+JobRunner::Lookup JobRunner::load(const ParamMap& params, ResponseMap& out) const {
   const fs::path f = cache_file(params);
-  if (f.empty() || !fs::exists(f)) return false;
+  if (f.empty() || !fs::exists(f)) return Lookup::miss;
   std::ifstream in(f);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -60,17 +60,15 @@ bool JobRunner::load(const ParamMap& params, ResponseMap& out) const {
   const auto j = nlohmann::json::parse(ss.str(), nullptr, false);
   if (j.is_discarded() || !j.is_object() || j.value("key_text", std::string{}) != key_text(params) ||
       !j.contains("responses") || !j["responses"].is_object())
-    return false;
-  if (j.value("build", std::string{}) != build_id() && !opt_.reuse_other_builds) {
-    ++stale_;  // another build's result: computed again
-    return false;
-  }
+    return Lookup::miss;
+  // Another build's result is computed again unless asked for.
+  if (j.value("build", std::string{}) != build_id() && !opt_.reuse_other_builds) return Lookup::other_build;
   out.clear();
   for (const auto& [k, v] : j["responses"].items()) {
-    if (!v.is_number()) return false;
+    if (!v.is_number()) return Lookup::miss;
     out[k] = v.get<double>();
   }
-  return true;
+  return Lookup::hit;
 }
 
 void JobRunner::store(const Job& job, const ResponseMap& r, double seconds) const {
@@ -147,19 +145,19 @@ std::vector<ResponseMap> JobRunner::run(const std::vector<Job>& jobs) {
   // Cached results first (cheap), so that only the jobs to compute are scheduled.
   std::vector<std::size_t> todo;
   std::vector<Job> todo_jobs;
-  stale_ = 0;
   for (const std::size_t i : unique) {
     ResponseMap r;
-    if (load(jobs[i].params, r)) {
+    const Lookup found = load(jobs[i].params, r);
+    if (found == Lookup::hit) {
       result[i] = std::move(r);
       report(jobs[i], cached, 0);
     } else {
+      pr.other_build += found == Lookup::other_build;
       todo.push_back(i);
       todo_jobs.push_back(jobs[i]);
     }
   }
-  stats_.other_build += stale_;
-  pr.other_build = stale_;
+  stats_.other_build += pr.other_build;
   const Plan p = plan(todo_jobs);
   std::vector<std::size_t> queue = p.order;  // positions in todo
   std::set<std::string> building;            // shared set-ups being built by a running job

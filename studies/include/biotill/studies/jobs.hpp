@@ -110,13 +110,13 @@ class JobRunner {
     std::vector<bool> builds;        ///< the job builds its set-up
   };
   Plan plan(const std::vector<Job>& jobs) const;
-  bool load(const ParamMap& params, ResponseMap& out) const;
+  enum class Lookup { hit, miss, other_build };  ///< other_build: a cached result of another build
+  Lookup load(const ParamMap& params, ResponseMap& out) const;
   void store(const Job& job, const ResponseMap& r, double seconds) const;
   std::string fingerprint_;
   JobFunction fn_;
   RunnerOptions opt_;
   RunnerStats stats_;
-  mutable std::size_t stale_ = 0;  // load() misses on another build's file (serial: cached results are read first)
 };
 
 }  // namespace biotill::studies
